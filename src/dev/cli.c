@@ -1,0 +1,115 @@
+#include "config.h"
+
+#if MM_DEV
+#include "dev/cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char cli_usage[] =
+    "usage: missing-mesh-dev [options]\n"
+    "  --help                 show this help and exit\n"
+    "  --windowed             play in a window instead of fullscreen\n"
+    "  --size WxH             window size, or the size of a still (default 1280x720)\n"
+    "  --start SECONDS        start playing at this film time\n"
+    "  --still SECONDS        render the frame at this film time, headless, and exit\n"
+    "  --out FILE.png         where --still writes its picture\n"
+    "  --timeline             print the story beats: SECONDS BEAT-ID TITLE\n"
+    "keys while playing: Esc quits, Space pauses, Left/Right seek 5 s, Down/Up seek 30 s, Home restarts\n";
+
+static bool parse_seconds(const char *text, double limit, double *out)
+{
+    char *end = 0;
+    errno = 0;
+    double value = strtod(text, &end);
+    if (errno || end == text || *end || !isfinite(value) || value < 0 || value > limit)
+        return false;
+    *out = value;
+    return true;
+}
+
+static bool parse_side(const char *text, const char **rest, int *out)
+{
+    if (*text < '0' || *text > '9')
+        return false;
+    char *end = 0;
+    errno = 0;
+    long value = strtol(text, &end, 10);
+    if (errno || value < CLI_MIN_SIDE || value > CLI_MAX_SIDE)
+        return false;
+    *rest = end;
+    *out = (int)value;
+    return true;
+}
+
+static bool parse_size(const char *text, int *width, int *height)
+{
+    const char *rest = 0;
+    if (!parse_side(text, &rest, width) || *rest != 'x')
+        return false;
+    return parse_side(rest + 1, &rest, height) && *rest == 0;
+}
+
+static bool ends_with(const char *text, const char *suffix)
+{
+    size_t n = strlen(text), k = strlen(suffix);
+    return n > k && strcmp(text + n - k, suffix) == 0;
+}
+
+cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *options, char *error,
+                     size_t error_size)
+{
+    memset(options, 0, sizeof *options);
+    bool still = false, timeline = false, help = false;
+#define CLI_FAIL(...) return (snprintf(error, error_size, __VA_ARGS__), CLI_ERROR)
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        bool takes_value = !strcmp(arg, "--size") || !strcmp(arg, "--start") ||
+                           !strcmp(arg, "--still") || !strcmp(arg, "--out");
+        const char *value = 0;
+        if (takes_value) {
+            if (i + 1 >= argc)
+                CLI_FAIL("%s needs a value", arg);
+            value = argv[++i];
+        }
+        if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {
+            help = true;
+        } else if (!strcmp(arg, "--windowed")) {
+            options->windowed = true;
+        } else if (!strcmp(arg, "--timeline")) {
+            timeline = true;
+        } else if (!strcmp(arg, "--size")) {
+            if (!parse_size(value, &options->width, &options->height))
+                CLI_FAIL("--size '%s': expected WIDTHxHEIGHT, each %d to %d pixels", value, CLI_MIN_SIDE,
+                         CLI_MAX_SIDE);
+        } else if (!strcmp(arg, "--start")) {
+            if (!parse_seconds(value, film_seconds, &options->start_seconds))
+                CLI_FAIL("--start '%s': expected seconds from 0 to %g", value, film_seconds);
+        } else if (!strcmp(arg, "--still")) {
+            if (!parse_seconds(value, film_seconds, &options->still_seconds))
+                CLI_FAIL("--still '%s': expected seconds from 0 to %g", value, film_seconds);
+            still = true;
+        } else if (!strcmp(arg, "--out")) {
+            if (!ends_with(value, ".png"))
+                CLI_FAIL("--out '%s': expected a file name ending in .png", value);
+            options->out_path = value;
+        } else if (arg[0] == '-') {
+            CLI_FAIL("unknown option '%s'", arg);
+        } else {
+            CLI_FAIL("unexpected argument '%s'", arg);
+        }
+    }
+    if (still && !options->out_path)
+        CLI_FAIL("--still needs --out FILE.png");
+    if (!still && options->out_path)
+        CLI_FAIL("--out is only used with --still");
+    if (still + timeline + help > 1)
+        CLI_FAIL("--still, --timeline and --help cannot be combined");
+#undef CLI_FAIL
+    options->action = help ? CLI_HELP : timeline ? CLI_TIMELINE : still ? CLI_STILL : CLI_PLAY;
+    return CLI_OK;
+}
+#endif

@@ -1,0 +1,93 @@
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <string.h>
+
+#include "core/clock.h"
+#include "film/film.h"
+#include "story/story.h"
+
+/* Plays the world from `from_us` to `to_us` the way the player does: one
+ * advance per drawn frame, frames `frame_us` apart. */
+static void play(film_world *world, int64_t from_us, int64_t to_us, int64_t frame_us)
+{
+    for (int64_t t = from_us; t < to_us; t += frame_us)
+        film_world_advance(world, t);
+    film_world_advance(world, to_us);
+}
+
+static void world_state_is_independent_of_frame_rate(void **state)
+{
+    /* Past several beats, so calendar events and the throws they book have
+     * all taken part. */
+    const int64_t target_us = 47123456;
+    static film_world worlds[3];
+    const int64_t frames_us[3] = {1000, 3000, 7000};
+    for (int i = 0; i < 3; i++) {
+        memset(&worlds[i], 0, sizeof worlds[i]);
+        play(&worlds[i], 0, target_us, frames_us[i]);
+    }
+    assert_int_equal(worlds[0].clock.steps, target_us / CLOCK_STEP_US);
+    assert_memory_equal(&worlds[0], &worlds[1], sizeof worlds[0]);
+    assert_memory_equal(&worlds[0], &worlds[2], sizeof worlds[0]);
+    assert_int_equal(worlds[0].beat, story_beat_at(target_us * 1e-6f));
+}
+
+static void starting_late_reaches_the_same_state(void **state)
+{
+    static film_world from_zero, from_start, jumped;
+    play(&from_zero, 0, 90000000, 16667);
+    /* --start 85: the first frame is at 85 s. */
+    play(&from_start, 85000000, 90000000, 16667);
+    film_world_advance(&jumped, 90000000);
+    assert_memory_equal(&from_zero, &from_start, sizeof from_zero);
+    assert_memory_equal(&from_zero, &jumped, sizeof from_zero);
+}
+
+static void seeking_back_equals_a_fresh_start(void **state)
+{
+    static film_world seeked, fresh;
+    play(&seeked, 0, 60000000, 20000);
+    film_world_advance(&seeked, 12345678);
+    film_world_advance(&fresh, 12345678);
+    assert_memory_equal(&seeked, &fresh, sizeof fresh);
+}
+
+static void world_moves_between_distant_times(void **state)
+{
+    /* Guards the tests above against a world that never changes. */
+    static film_world early, late;
+    film_world_advance(&early, 31000000);
+    film_world_advance(&late, 32000000);
+    assert_int_not_equal(early.clock.steps, late.clock.steps);
+    assert_true(memcmp(early.cube_position, late.cube_position, sizeof early.cube_position) != 0);
+}
+
+static void beats_start_on_their_table_times(void **state)
+{
+    for (int beat = 1; beat < BEAT_COUNT; beat++) {
+        static film_world before, after;
+        int64_t start_us = (int64_t)(story_beats[beat].start_seconds * 1e6);
+        memset(&before, 0, sizeof before);
+        memset(&after, 0, sizeof after);
+        film_world_advance(&before, start_us - CLOCK_STEP_US);
+        film_world_advance(&after, start_us + CLOCK_STEP_US);
+        assert_int_equal(before.beat, beat - 1);
+        assert_int_equal(after.beat, beat);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(world_state_is_independent_of_frame_rate),
+        cmocka_unit_test(starting_late_reaches_the_same_state),
+        cmocka_unit_test(seeking_back_equals_a_fresh_start),
+        cmocka_unit_test(world_moves_between_distant_times),
+        cmocka_unit_test(beats_start_on_their_table_times),
+    };
+    return cmocka_run_group_tests(tests, 0, 0);
+}

@@ -1,0 +1,28 @@
+/* player.h — plays the film in a window, in real time.
+ *
+ * Shared by both builds: the release calls it with the defaults (fullscreen
+ * at the desktop resolution, from the start); the dev build passes its
+ * command-line choices and gets the developer keys (space pauses, arrows
+ * seek, Home restarts).
+ */
+#ifndef MM_FILM_PLAYER_H
+#define MM_FILM_PLAYER_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+typedef struct player_desc {
+    bool windowed;          /* false = fullscreen at the desktop resolution */
+    int width, height;      /* window size; 0 = 1280x720 when windowed */
+    int64_t start_us;       /* film time to start at */
+} player_desc;
+
+/* Returns the process exit status: 0 when the film ended or the viewer
+ * quit, 1 when no window or OpenGL 3.3 context could be had (after saying
+ * so in one line on stderr). */
+int player_run(const player_desc *desc);
+
+/* One line on stderr, prefixed with the program name, in both builds. */
+void player_say(const char *message);
+
+#endif

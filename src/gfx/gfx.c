@@ -1,0 +1,143 @@
+#include "gfx/gfx.h"
+
+#include <stddef.h>
+
+#include "config.h"
+
+static GLuint gfx_compile(GLenum stage, const char *source)
+{
+    /* Every shader targets GLSL 3.30 core; the sources are written so that
+     * "#version 300 es" with a precision line compiles them too. */
+    const char *parts[2] = {"#version 330 core\n", source};
+    GLuint shader = glCreateShader(stage);
+    glShaderSource(shader, 2, parts, 0);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+#if MM_DEV
+        char log[1024];
+        glGetShaderInfoLog(shader, sizeof log, 0, log);
+        MM_LOG("shader compile failed: %s", log);
+#endif
+        glDeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+GLuint gfx_program(const char *vertex_source, const char *fragment_source)
+{
+    GLuint vs = gfx_compile(GL_VERTEX_SHADER, vertex_source);
+    GLuint fs = gfx_compile(GL_FRAGMENT_SHADER, fragment_source);
+    if (!vs || !fs)
+        return 0;
+    GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+#if MM_DEV
+        char log[1024];
+        glGetProgramInfoLog(program, sizeof log, 0, log);
+        MM_LOG("shader link failed: %s", log);
+#endif
+        glDeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
+gfx_mesh gfx_mesh_upload(const gfx_vertex *vertices, int vertex_count, const uint32_t *indices,
+                         int index_count)
+{
+    gfx_mesh mesh = {0};
+    glGenVertexArrays(1, &mesh.vertex_array);
+    glBindVertexArray(mesh.vertex_array);
+    glGenBuffers(1, &mesh.vertex_buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(vertex_count * sizeof *vertices), vertices, GL_STATIC_DRAW);
+    glGenBuffers(1, &mesh.index_buffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.index_buffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(index_count * sizeof *indices), indices,
+                 GL_STATIC_DRAW);
+    /* Attribute locations match the "layout(location = N)" in the shaders. */
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(gfx_vertex), (void *)offsetof(gfx_vertex, position));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(gfx_vertex), (void *)offsetof(gfx_vertex, normal));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(gfx_vertex), (void *)offsetof(gfx_vertex, color));
+    glBindVertexArray(0);
+    mesh.index_count = index_count;
+    return mesh;
+}
+
+void gfx_mesh_draw(const gfx_mesh *mesh)
+{
+    glBindVertexArray(mesh->vertex_array);
+    glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, 0);
+}
+
+void gfx_mesh_free(gfx_mesh *mesh)
+{
+    glDeleteBuffers(1, &mesh->vertex_buffer);
+    glDeleteBuffers(1, &mesh->index_buffer);
+    glDeleteVertexArrays(1, &mesh->vertex_array);
+    *mesh = (gfx_mesh){0};
+}
+
+gfx_viewport gfx_letterbox(int framebuffer_width, int framebuffer_height)
+{
+    gfx_viewport v = {0, 0, framebuffer_width, framebuffer_height};
+    /* Compare cross products in integers so exact 16:9 sizes get no bar. */
+    long wide = (long)framebuffer_width * MM_ASPECT_H, tall = (long)framebuffer_height * MM_ASPECT_W;
+    if (wide > tall) {
+        v.width = (int)(tall / MM_ASPECT_H);
+        v.x = (framebuffer_width - v.width) / 2;
+    } else if (tall > wide) {
+        v.height = (int)(wide / MM_ASPECT_W);
+        v.y = (framebuffer_height - v.height) / 2;
+    }
+    return v;
+}
+
+bool gfx_target_create(gfx_target *target, int width, int height)
+{
+    *target = (gfx_target){.width = width, .height = height};
+    glGenFramebuffers(1, &target->framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, target->framebuffer);
+    glGenRenderbuffers(1, &target->color);
+    glBindRenderbuffer(GL_RENDERBUFFER, target->color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target->color);
+    glGenRenderbuffers(1, &target->depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, target->depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depth);
+    return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+void gfx_target_read(const gfx_target *target, uint8_t *rgba)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, target->framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    /* GL's rows run bottom-up; read them so the buffer runs top-down like
+     * every image file format. */
+    size_t row_bytes = (size_t)target->width * 4;
+    for (int y = 0; y < target->height; y++)
+        glReadPixels(0, target->height - 1 - y, target->width, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                     rgba + (size_t)y * row_bytes);
+}
+
+void gfx_target_free(gfx_target *target)
+{
+    glDeleteRenderbuffers(1, &target->color);
+    glDeleteRenderbuffers(1, &target->depth);
+    glDeleteFramebuffers(1, &target->framebuffer);
+    *target = (gfx_target){0};
+}

@@ -1,0 +1,57 @@
+/* gfx.h — thin helpers over OpenGL 3.3 core: programs, meshes, targets.
+ *
+ *     GLuint program = gfx_program(shader_sky_vs, shader_sky_fs);  // 0 = failed
+ *     gfx_mesh mesh = gfx_mesh_upload(vertices, vertex_count, indices, index_count);
+ *     gfx_mesh_draw(&mesh);
+ *
+ * Vertices are gfx_vertex (position, normal, colour) for every mesh, which
+ * keeps one vertex layout and one upload path for the whole intro. Shader
+ * sources carry no #version line: gfx_program prepends the desktop one, and
+ * the test suite validates the same sources as GLSL ES 3.00.
+ */
+#ifndef MM_GFX_H
+#define MM_GFX_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "gfx/gl.h"
+
+typedef struct gfx_vertex {
+    float position[3];
+    float normal[3];
+    float color[4];
+} gfx_vertex;
+
+typedef struct gfx_mesh {
+    GLuint vertex_array, vertex_buffer, index_buffer;
+    int index_count;
+} gfx_mesh;
+
+/* Compiles and links; returns 0 (and logs the driver's message in the dev
+ * build) when either stage fails. */
+GLuint gfx_program(const char *vertex_source, const char *fragment_source);
+
+gfx_mesh gfx_mesh_upload(const gfx_vertex *vertices, int vertex_count, const uint32_t *indices,
+                         int index_count);
+void gfx_mesh_draw(const gfx_mesh *mesh);
+void gfx_mesh_free(gfx_mesh *mesh);
+
+/* The picture keeps MM_ASPECT_W:MM_ASPECT_H inside any framebuffer: the
+ * largest centred rectangle of that shape, the rest black bars. */
+typedef struct gfx_viewport {
+    int x, y, width, height;
+} gfx_viewport;
+gfx_viewport gfx_letterbox(int framebuffer_width, int framebuffer_height);
+
+/* An offscreen colour + depth framebuffer for stills and capture. */
+typedef struct gfx_target {
+    GLuint framebuffer, color, depth;
+    int width, height;
+} gfx_target;
+bool gfx_target_create(gfx_target *target, int width, int height);
+/* Reads the target as top-down RGBA rows (width * height * 4 bytes). */
+void gfx_target_read(const gfx_target *target, uint8_t *rgba);
+void gfx_target_free(gfx_target *target);
+
+#endif

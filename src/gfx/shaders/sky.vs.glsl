@@ -1,0 +1,8 @@
+// Full-screen triangle; the fragment shader rebuilds the view ray from it.
+out vec2 v_ndc;
+void main()
+{
+    vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    v_ndc = corner * 2.0 - 1.0;
+    gl_Position = vec4(v_ndc, 1.0, 1.0);
+}

@@ -1,0 +1,43 @@
+/* main_dev.c — the developer's build: command line, stills, timeline, and
+ * the film in a window with seek and pause. */
+#include <math.h>
+#include <stdio.h>
+
+#include "dev/cli.h"
+#include "dev/still.h"
+#include "film/film.h"
+#include "film/player.h"
+#include "story/story.h"
+
+int main(int argc, char **argv)
+{
+    cli_options options;
+    char error[512];
+    double film_seconds = (double)film_end_us() * 1e-6;
+    if (cli_parse(argc, argv, film_seconds, &options, error, sizeof error) != CLI_OK) {
+        fprintf(stderr, "missing-mesh-dev: %s\n%s", error, cli_usage);
+        return CLI_ERROR;
+    }
+    switch (options.action) {
+    case CLI_HELP:
+        fputs(cli_usage, stdout);
+        return 0;
+    case CLI_TIMELINE:
+        for (int beat = 0; beat < BEAT_COUNT; beat++)
+            printf("%.2f %s %s\n", story_beats[beat].start_seconds, story_beats[beat].id,
+                   story_beats[beat].title);
+        printf("%.2f end The film ends\n", story_end_seconds);
+        return 0;
+    case CLI_STILL:
+        return still_render(llround(options.still_seconds * 1e6),
+                            options.width ? options.width : CLI_DEFAULT_STILL_WIDTH,
+                            options.height ? options.height : CLI_DEFAULT_STILL_HEIGHT, options.out_path);
+    case CLI_PLAY:
+        break;
+    }
+    player_desc desc = {.windowed = options.windowed || options.width > 0,
+                        .width = options.width,
+                        .height = options.height,
+                        .start_us = llround(options.start_seconds * 1e6)};
+    return player_run(&desc);
+}

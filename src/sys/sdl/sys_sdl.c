@@ -1,0 +1,166 @@
+/* sys_sdl.c — the platform layer on SDL2 (Linux, and anywhere SDL runs). */
+#include "sys/sys.h"
+
+#include <SDL.h>
+
+static struct {
+    SDL_Window *window;
+    SDL_GLContext context;
+    SDL_AudioDeviceID audio;
+    sys_audio_callback audio_callback;
+    void *audio_user;
+    uint64_t start_counter;
+    uint64_t counter_hz;
+} sys;
+
+static bool sys_has_display(void)
+{
+    /* SDL would otherwise try each video driver and fail with a long
+     * message; the common case deserves a plain answer. */
+    const char *driver = SDL_getenv("SDL_VIDEODRIVER");
+    if (driver && driver[0])
+        return true;
+    return SDL_getenv("DISPLAY") || SDL_getenv("WAYLAND_DISPLAY");
+}
+
+sys_result sys_open(const sys_desc *desc)
+{
+    if (!sys_has_display() || SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0)
+        return SYS_NO_DISPLAY;
+
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+    SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
+
+    int width = desc->width, height = desc->height;
+    SDL_DisplayMode mode;
+    if ((width <= 0 || height <= 0) && SDL_GetDesktopDisplayMode(0, &mode) == 0) {
+        width = mode.w;
+        height = mode.h;
+    }
+    Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_ALLOW_HIGHDPI;
+    if (desc->fullscreen)
+        flags |= SDL_WINDOW_FULLSCREEN_DESKTOP;
+    sys.window = SDL_CreateWindow(desc->title ? desc->title : "Missing Mesh",
+                                  SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                  width, height, flags);
+    if (!sys.window)
+        return SYS_NO_DISPLAY;
+    sys.context = SDL_GL_CreateContext(sys.window);
+    if (!sys.context)
+        return SYS_NO_GL;
+    /* Adaptive vsync where the driver has it, plain vsync otherwise. */
+    if (SDL_GL_SetSwapInterval(-1) != 0)
+        SDL_GL_SetSwapInterval(1);
+    if (desc->fullscreen)
+        SDL_ShowCursor(SDL_DISABLE);
+    sys.counter_hz = SDL_GetPerformanceFrequency();
+    sys.start_counter = SDL_GetPerformanceCounter();
+    return SYS_OK;
+}
+
+void sys_close(void)
+{
+    sys_audio_stop();
+    if (sys.context)
+        SDL_GL_DeleteContext(sys.context);
+    if (sys.window)
+        SDL_DestroyWindow(sys.window);
+    SDL_Quit();
+    sys.context = 0;
+    sys.window = 0;
+}
+
+void *sys_gl_proc(const char *name)
+{
+    return SDL_GL_GetProcAddress(name);
+}
+
+void sys_drawable_size(int *width, int *height)
+{
+    SDL_GL_GetDrawableSize(sys.window, width, height);
+}
+
+void sys_swap(void)
+{
+    SDL_GL_SwapWindow(sys.window);
+}
+
+static sys_key sys_key_from_sdl(SDL_Keycode code)
+{
+    switch (code) {
+    case SDLK_SPACE: return SYS_KEY_SPACE;
+    case SDLK_LEFT: return SYS_KEY_LEFT;
+    case SDLK_RIGHT: return SYS_KEY_RIGHT;
+    case SDLK_UP: return SYS_KEY_UP;
+    case SDLK_DOWN: return SYS_KEY_DOWN;
+    case SDLK_HOME: return SYS_KEY_HOME;
+    case SDLK_LEFTBRACKET: return SYS_KEY_BRACKET_LEFT;
+    case SDLK_RIGHTBRACKET: return SYS_KEY_BRACKET_RIGHT;
+    case SDLK_t: return SYS_KEY_T;
+    default: return SYS_KEY_NONE;
+    }
+}
+
+sys_input sys_poll(void)
+{
+    sys_input input = {0};
+    SDL_Event event;
+    while (SDL_PollEvent(&event)) {
+        if (event.type == SDL_QUIT)
+            input.quit = true;  /* window close, Alt-F4 via the WM, SIGTERM, SIGINT */
+        if (event.type != SDL_KEYDOWN)
+            continue;
+        SDL_Keycode code = event.key.keysym.sym;
+        /* Alt-F4 is checked here too: a fullscreen window may not have a
+         * window manager that turns it into a close request. */
+        if (code == SDLK_ESCAPE || (code == SDLK_F4 && (event.key.keysym.mod & KMOD_ALT)))
+            input.quit = true;
+        sys_key key = sys_key_from_sdl(code);
+        if (key != SYS_KEY_NONE && input.key_count < SYS_MAX_KEYS_PER_POLL)
+            input.keys[input.key_count++] = key;
+    }
+    return input;
+}
+
+uint64_t sys_time_us(void)
+{
+    uint64_t ticks = SDL_GetPerformanceCounter() - sys.start_counter;
+    return ticks / sys.counter_hz * 1000000u + ticks % sys.counter_hz * 1000000u / sys.counter_hz;
+}
+
+static void SDLCALL sys_audio_trampoline(void *user, Uint8 *stream, int bytes)
+{
+    (void)user;
+    sys.audio_callback((float *)stream, bytes / (int)(2 * sizeof(float)), sys.audio_user);
+}
+
+bool sys_audio_start(int sample_rate, sys_audio_callback callback, void *user)
+{
+    if (SDL_InitSubSystem(SDL_INIT_AUDIO) != 0)
+        return false;
+    SDL_AudioSpec want = {0}, have;
+    want.freq = sample_rate;
+    want.format = AUDIO_F32SYS;
+    want.channels = 2;
+    want.samples = 1024;
+    want.callback = sys_audio_trampoline;
+    sys.audio_callback = callback;
+    sys.audio_user = user;
+    /* No allowed changes: SDL converts, so the callback always sees the
+     * rate and format the synth renders. */
+    sys.audio = SDL_OpenAudioDevice(0, 0, &want, &have, 0);
+    if (!sys.audio)
+        return false;
+    SDL_PauseAudioDevice(sys.audio, 0);
+    return true;
+}
+
+void sys_audio_stop(void)
+{
+    if (sys.audio)
+        SDL_CloseAudioDevice(sys.audio);
+    sys.audio = 0;
+}

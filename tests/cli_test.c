@@ -1,0 +1,97 @@
+/* The dev build's command line, as a user meets it: bad input gets exit
+ * status 2 and a one-line message naming the problem, then the usage. */
+#include "test_util.h"
+
+static test_run run;
+
+static void run_dev(const char *arguments)
+{
+    test_run_command(&run, "%s/missing-mesh-dev %s", test_build_dir(), arguments);
+}
+
+typedef struct bad_input {
+    const char *arguments;
+    const char *message_mentions;  /* the message must name this */
+} bad_input;
+
+static void malformed_arguments_exit_2_with_a_message(void **state)
+{
+    static const bad_input cases[] = {
+        {"--size 0x0", "0x0"},
+        {"--size abc", "abc"},
+        {"--size 1280x", "1280x"},
+        {"--size 1280x720x3", "1280x720x3"},
+        {"--size -640x480", "-640x480"},
+        {"--size 99999x99999", "99999x99999"},
+        {"--start -1", "-1"},
+        {"--start nan", "nan"},
+        {"--start 1e9", "1e9"},
+        {"--start 12abc", "12abc"},
+        {"--start", "--start"},
+        {"--still 3", "--out"},
+        {"--out /tmp/x.png", "--out"},
+        {"--still 3 --out picture.jpg", "picture.jpg"},
+        {"--still", "--still"},
+        {"--frobnicate", "--frobnicate"},
+        {"stray", "stray"},
+        {"--timeline --help", "combined"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        run_dev(cases[i].arguments);
+        if (run.status != 2 || !strstr(run.err, cases[i].message_mentions))
+            print_error("arguments '%s': status %d, stderr: %s\n", cases[i].arguments, run.status, run.err);
+        assert_int_equal(run.status, 2);
+        /* First line: the problem, naming what was wrong. */
+        const char *newline = strchr(run.err, '\n');
+        assert_non_null(newline);
+        char first_line[512] = {0};
+        memcpy(first_line, run.err, (size_t)(newline - run.err) < sizeof first_line - 1
+                                        ? (size_t)(newline - run.err) : sizeof first_line - 1);
+        assert_non_null(strstr(first_line, cases[i].message_mentions));
+        assert_non_null(strstr(run.err, "usage:"));
+        assert_int_equal(run.out[0], 0);
+    }
+}
+
+static void help_prints_usage_and_succeeds(void **state)
+{
+    run_dev("--help");
+    assert_int_equal(run.status, 0);
+    assert_non_null(strstr(run.out, "usage:"));
+    assert_non_null(strstr(run.out, "--still"));
+    assert_int_equal(run.err[0], 0);
+}
+
+static void timeline_lists_beats_with_increasing_times(void **state)
+{
+    run_dev("--timeline");
+    assert_int_equal(run.status, 0);
+    static const char *const ids[] = {"prologue", "flight", "wilderness", "journey", "missing-mesh",
+                                      "memory", "fall", "segfault", "crash", "credits", "end"};
+    const char *line = run.out;
+    double previous = -1;
+    for (size_t i = 0; i < sizeof ids / sizeof ids[0]; i++) {
+        double seconds = 0;
+        char id[64] = {0};
+        assert_int_equal(sscanf(line, "%lf %63s", &seconds, id), 2);
+        assert_string_equal(id, ids[i]);
+        assert_true(seconds > previous);
+        previous = seconds;
+        /* Every line has a title after the id. */
+        const char *end = strchr(line, '\n');
+        assert_non_null(end);
+        assert_true(end - line > (long)(strlen(id) + 6));
+        line = end + 1;
+    }
+    assert_int_equal(*line, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(malformed_arguments_exit_2_with_a_message),
+        cmocka_unit_test(help_prints_usage_and_succeeds),
+        cmocka_unit_test(timeline_lists_beats_with_increasing_times),
+    };
+    return cmocka_run_group_tests(tests, 0, 0);
+}

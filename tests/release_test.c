@@ -1,0 +1,127 @@
+/* The packed release as a party organiser meets it: at most 65,536 bytes,
+ * runs under dash, plays the film at its real pace and exits 0, says so in
+ * one line when there is no display, quits on SIGTERM, and unpacks past a
+ * noexec /tmp without leaving files behind.
+ *
+ * Windows come from Xvfb (xvfb-run); MM_FILM_END shortens the film. */
+#include "test_util.h"
+
+#include <sys/stat.h>
+
+#define SIZE_LIMIT 65536
+
+static test_run run;
+
+static const char *release_path(void)
+{
+    static char path[512];
+    snprintf(path, sizeof path, "%s/missing-mesh", test_build_dir());
+    return path;
+}
+
+/* A private temporary directory for the stub, so leftovers can be seen. */
+static const char *unpack_dir(void)
+{
+    static char dir[512];
+    snprintf(dir, sizeof dir, "%s/unpack", test_scratch_dir());
+    mkdir(dir, 0700);
+    return dir;
+}
+
+static int entries_in(const char *dir)
+{
+    static test_run listing;
+    test_run_command(&listing, "ls -A %s", dir);
+    return test_count_lines(listing.out);
+}
+
+#define XVFB "xvfb-run -a -s '-screen 0 640x360x24'"
+/* The stub tries XDG_RUNTIME_DIR and TMPDIR first: point both at ours. */
+#define STUB_ENV "env -u XDG_RUNTIME_DIR TMPDIR=%s"
+
+static void packed_release_fits_in_64_kib(void **state)
+{
+    struct stat info;
+    assert_int_equal(stat(release_path(), &info), 0);
+    assert_true(info.st_size <= SIZE_LIMIT);
+    assert_true(info.st_size > 1024);  /* a real program, not an empty stub */
+    assert_true(info.st_mode & S_IXUSR);
+}
+
+static void release_plays_a_short_film_to_the_end_under_dash(void **state)
+{
+    const double film_seconds = 2.0;
+    test_run_command(&run, XVFB " " STUB_ENV " MM_FILM_END=%g SDL_AUDIODRIVER=dummy dash %s", unpack_dir(),
+                     film_seconds, release_path());
+    if (run.status != 0)
+        print_error("status %d: %s\n", run.status, run.err);
+    assert_int_equal(run.status, 0);
+    /* Real time: not faster than the film, and not stuck. */
+    assert_true(run.seconds >= film_seconds);
+    assert_true(run.seconds < film_seconds + 30);
+    assert_int_equal(entries_in(unpack_dir()), 0);
+}
+
+static void release_without_an_audio_device_plays_silently(void **state)
+{
+    test_run_command(&run, XVFB " " STUB_ENV " MM_FILM_END=1 SDL_AUDIODRIVER=no-such-driver dash %s", unpack_dir(),
+                     release_path());
+    assert_int_equal(run.status, 0);
+    assert_non_null(strstr(run.err, "playing silently"));
+    assert_true(run.seconds >= 1.0);
+}
+
+static void release_without_a_display_says_so_and_fails(void **state)
+{
+    test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " STUB_ENV " dash %s",
+                     unpack_dir(), release_path());
+    /* The program's own status comes through the stub. */
+    assert_int_equal(run.status, 1);
+    assert_int_equal(test_count_lines(run.err), 1);
+    assert_non_null(strstr(run.err, "no display"));
+    assert_int_equal(entries_in(unpack_dir()), 0);
+}
+
+static void sigterm_quits_the_release_at_once(void **state)
+{
+    /* The full-length film, stopped after a few seconds. */
+    test_run_command(&run, XVFB " sh -c '" STUB_ENV " SDL_AUDIODRIVER=dummy dash %s & p=$!; sleep 3; "
+                           "kill -TERM $p; wait $p'", unpack_dir(), release_path());
+    assert_int_equal(run.status, 0);
+    assert_true(run.seconds < 3 + 10);
+    assert_int_equal(entries_in(unpack_dir()), 0);
+}
+
+static void release_unpacks_past_a_noexec_temporary_directory(void **state)
+{
+    /* A private mount namespace so the noexec mount is seen by this test
+     * alone; machines that refuse namespaces skip the test. */
+    static test_run probe;
+    test_run_command(&probe, "unshare -m sh -c 'mount -t tmpfs -o noexec tmpfs %s'", unpack_dir());
+    if (probe.status != 0)
+        skip();
+    test_run_command(&run,
+                     "unshare -m sh -c 'mount -t tmpfs -o noexec tmpfs %s && "
+                     "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER -u XDG_RUNTIME_DIR TMPDIR=%s dash %s'",
+                     unpack_dir(), unpack_dir(), release_path());
+    /* It ran (from the next directory) and reached its own display check. */
+    assert_int_equal(run.status, 1);
+    assert_non_null(strstr(run.err, "no display"));
+    assert_null(strstr(run.err, "Permission denied"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(packed_release_fits_in_64_kib),
+        cmocka_unit_test(release_plays_a_short_film_to_the_end_under_dash),
+        cmocka_unit_test(release_without_an_audio_device_plays_silently),
+        cmocka_unit_test(release_without_a_display_says_so_and_fails),
+        cmocka_unit_test(sigterm_quits_the_release_at_once),
+        cmocka_unit_test(release_unpacks_past_a_noexec_temporary_directory),
+    };
+    int failed = cmocka_run_group_tests(tests, 0, 0);
+    rmdir(unpack_dir());
+    rmdir(test_scratch_dir());
+    return failed;
+}

@@ -1,0 +1,131 @@
+/* test_util.h — helpers for the integration tests that run the built
+ * programs: run a command and capture its exit status and output, load a
+ * PNG, and find the build directory.
+ *
+ * Header-only and static: each test program includes it once.
+ */
+#ifndef MM_TEST_UTIL_H
+#define MM_TEST_UTIL_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <stdbool.h>
+
+#include "stb_image.h"
+
+#define TEST_OUTPUT_BYTES 65536
+
+typedef struct test_run {
+    int status;             /* exit status, or 128 + signal */
+    double seconds;         /* wall time */
+    char out[TEST_OUTPUT_BYTES];
+    char err[TEST_OUTPUT_BYTES];
+} test_run;
+
+static inline const char *test_build_dir(void)
+{
+    const char *dir = getenv("MM_BUILD");
+    return dir && dir[0] ? dir : "build";
+}
+
+/* A fresh scratch directory per test program, removed by the OS's tmp
+ * cleaning at worst; tests remove what they create. */
+static inline const char *test_scratch_dir(void)
+{
+    static char dir[256];
+    if (!dir[0]) {
+        snprintf(dir, sizeof dir, "/tmp/missing-mesh-test.XXXXXX");
+        if (!mkdtemp(dir))
+            abort();
+    }
+    return dir;
+}
+
+static inline void test_read_file(const char *path, char *out, size_t size)
+{
+    FILE *f = fopen(path, "rb");
+    size_t n = f ? fread(out, 1, size - 1, f) : 0;
+    out[n] = 0;
+    if (f)
+        fclose(f);
+}
+
+/* Runs a shell command line (through sh -c) and captures everything. */
+static inline void test_run_command(test_run *run, const char *format, ...)
+{
+    char command[8192], out_path[512], err_path[512], line[10000];
+    va_list args;
+    va_start(args, format);
+    vsnprintf(command, sizeof command, format, args);
+    va_end(args);
+    snprintf(out_path, sizeof out_path, "%s/stdout", test_scratch_dir());
+    snprintf(err_path, sizeof err_path, "%s/stderr", test_scratch_dir());
+    snprintf(line, sizeof line, "( %s ) >%s 2>%s </dev/null", command, out_path, err_path);
+    struct timespec start, end;
+    clock_gettime(CLOCK_MONOTONIC, &start);
+    int raw = system(line);
+    clock_gettime(CLOCK_MONOTONIC, &end);
+    run->seconds = (double)(end.tv_sec - start.tv_sec) + (end.tv_nsec - start.tv_nsec) * 1e-9;
+    run->status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    test_read_file(out_path, run->out, sizeof run->out);
+    test_read_file(err_path, run->err, sizeof run->err);
+    remove(out_path);
+    remove(err_path);
+}
+
+static inline int test_count_lines(const char *text)
+{
+    int lines = 0;
+    for (; *text; text++)
+        lines += *text == '\n';
+    return lines;
+}
+
+typedef struct test_image {
+    int width, height;
+    uint8_t *rgba;
+} test_image;
+
+static inline test_image test_load_png(const char *path)
+{
+    test_image image = {0};
+    int channels = 0;
+    image.rgba = stbi_load(path, &image.width, &image.height, &channels, 4);
+    return image;
+}
+
+static inline const uint8_t *test_pixel(const test_image *image, int x, int y)
+{
+    return image->rgba + ((size_t)y * image->width + x) * 4;
+}
+
+static inline bool test_files_equal(const char *a, const char *b)
+{
+    FILE *fa = fopen(a, "rb"), *fb = fopen(b, "rb");
+    bool equal = fa && fb;
+    while (equal) {
+        int ca = fgetc(fa), cb = fgetc(fb);
+        if (ca != cb)
+            equal = false;
+        if (ca == EOF || cb == EOF)
+            break;
+    }
+    if (fa)
+        fclose(fa);
+    if (fb)
+        fclose(fb);
+    return equal;
+}
+
+#endif

@@ -1,0 +1,37 @@
+#!/bin/sh
+# deps.sh [play|test] — makes sure the Debian/Ubuntu packages the build
+# needs are installed. As root it installs what is missing; otherwise it
+# prints the exact command and fails.
+set -eu
+# Building and playing: compiler, SDL2, GL/EGL headers, Mesa (llvmpipe where
+# there is no GPU), xz for the packer, stb for PNG writing in the dev build.
+PLAY_PACKAGES="gcc make pkgconf libc6-dev libsdl2-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri xz-utils libstb-dev"
+# Testing adds the unit-test library, a virtual X server for the release's
+# window, the GLSL reference validator, dash, GIMP's gradients and unshare.
+TEST_PACKAGES="$PLAY_PACKAGES libcmocka-dev xvfb xauth glslang-tools dash gimp-data util-linux"
+
+case "${1:-play}" in
+play) wanted=$PLAY_PACKAGES ;;
+test) wanted=$TEST_PACKAGES ;;
+*) echo "usage: deps.sh [play|test]" >&2; exit 2 ;;
+esac
+
+missing=""
+for package in $wanted; do
+    status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
+    case "$status" in
+    *" installed") ;;
+    *) missing="$missing $package" ;;
+    esac
+done
+[ -z "$missing" ] && exit 0
+
+if [ "$(id -u)" = 0 ]; then
+    echo "installing:$missing"
+    apt-get update
+    DEBIAN_FRONTEND=noninteractive apt-get install -y $missing
+else
+    echo "missing packages; install them with:" >&2
+    echo "  sudo apt-get install -y$missing" >&2
+    exit 1
+fi
