@@ -1,0 +1,4 @@
+static const char *const captions_escape[] = {
+    "A\tB",
+    "\x61",
+};
