@@ -35,7 +35,8 @@ static void shaders_compile_as_glsl_330_core(void **state)
 
 static void shaders_compile_as_glsl_es_300(void **state)
 {
-    validate_all("#version 300 es\nprecision highp float;\nprecision highp int;\n", "GLSL ES 3.00");
+    validate_all("#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler3D;\n"
+                 "precision highp sampler2DShadow;\n", "GLSL ES 3.00");
 }
 
 static void minified_shaders_keep_no_comments(void **state)

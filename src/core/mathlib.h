@@ -66,6 +66,27 @@ static inline mat4 mat4_perspective(float fov_y_radians, float aspect, float nea
     return r;
 }
 
+static inline mat4 mat4_ortho(float left, float right, float bottom, float top, float near_plane,
+                              float far_plane)
+{
+    mat4 r = {{0}};
+    r.m[0] = 2 / (right - left);
+    r.m[5] = 2 / (top - bottom);
+    r.m[10] = -2 / (far_plane - near_plane);
+    r.m[12] = -(right + left) / (right - left);
+    r.m[13] = -(top + bottom) / (top - bottom);
+    r.m[14] = -(far_plane + near_plane) / (far_plane - near_plane);
+    r.m[15] = 1;
+    return r;
+}
+
+static inline vec3 mat4_transform_point(const mat4 *t, vec3 p)
+{
+    const float *a = t->m;
+    return vec3_make(a[0] * p.x + a[4] * p.y + a[8] * p.z + a[12], a[1] * p.x + a[5] * p.y + a[9] * p.z + a[13],
+                     a[2] * p.x + a[6] * p.y + a[10] * p.z + a[14]);
+}
+
 static inline mat4 mat4_look_at(vec3 eye, vec3 target, vec3 up)
 {
     vec3 f = vec3_normalize(vec3_sub(target, eye));

@@ -6,7 +6,11 @@
 
 #include "config.h"
 #include "core/mathlib.h"
+#include "gen/texture.h"
+#include "gradients.h"
+#include "render/render.h"
 #include "shaders.h"
+#include "story/narration.h"
 #include "story/story.h"
 
 /* Placeholder scene constants, with units. */
@@ -23,6 +27,13 @@
 #define FOG_DENSITY_PER_M 0.006f
 #define CAMERA_ORBIT_RADIUS_M 9.0f
 #define CAMERA_ORBIT_RAD_S 0.12f
+#define CAMERA_FOV_Y_RAD 0.9f
+#define ROCK_TEXTURE_SIDE 64        /* texels per side of the 3-D texture (thesis: 64) */
+#define ROCK_TEXTURE_SEED 0x524f434bu
+#define ROCK_TEXTURE_SMOOTHING 1.7f
+#define ROCK_TEXTURE_PER_M (1.0f / 24.0f)  /* texture repeats every 24 m */
+#define CAPTION_FADE_S 0.8f
+#define CAPTION_BOTTOM_MARGIN 0.08f /* of the picture height */
 
 /* ------------------------------------------------------------ simulation */
 
@@ -63,7 +74,7 @@ static void film_world_reset(film_world *world)
     world->started = true;
     world->cube_position[1] = CUBE_HALF_SIZE_M;
     for (int beat = 0; beat < BEAT_COUNT; beat++)
-        calendar_add(&world->events, (int32_t)(story_beats[beat].start_seconds * 1000.0f + 0.5f),
+        calendar_add(&world->events, (int32_t)(story_beat_start_seconds(beat) * 1000.0f + 0.5f),
                      film_on_beat, beat);
 }
 
@@ -109,7 +120,7 @@ static void ground_vertex(gfx_vertex *v, float x, float z)
     /* Snow on the flats, grey rock where it is steep. */
     float rock = fminf(fmaxf((0.93f - normal.y) * 8.0f, 0.0f), 1.0f);
     vec3 color = vec3_lerp(vec3_make(0.92f, 0.95f, 1.0f), vec3_make(0.42f, 0.42f, 0.45f), rock);
-    *v = (gfx_vertex){{x, h, z}, {normal.x, normal.y, normal.z}, {color.x, color.y, color.z, 1}};
+    *v = (gfx_vertex){{x, h, z}, {normal.x, normal.y, normal.z}, {color.x, color.y, color.z, 1}, {0, 0}};
 }
 
 static gfx_mesh build_ground(void)
@@ -161,7 +172,7 @@ static gfx_mesh build_cube(void)
                     p[v_axis] = ((cv + dv) / (float)CELLS * 2 - 1) * CUBE_HALF_SIZE_M;
                     vertices[quad * 4 + corner] = (gfx_vertex){
                         {p[0], p[1], p[2]}, {normal[0], normal[1], normal[2]},
-                        {magenta, 0.04f, magenta, 1}};
+                        {magenta, 0.04f, magenta, 1}, {0, 0}};
                 }
                 uint32_t base = (uint32_t)quad * 4;
                 uint32_t *tri = &indices[quad * 6];
@@ -177,6 +188,36 @@ static gfx_mesh build_cube(void)
     return gfx_mesh_upload(vertices, QUADS * 4, indices, QUADS * 6);
 }
 
+const texture_desc film_textures[FILM_TEXTURE_COUNT] = {
+    [FILM_TEXTURE_ROCK] = {
+        .noise = {.dims = 3,
+                  .size = {ROCK_TEXTURE_SIDE, ROCK_TEXTURE_SIDE, ROCK_TEXTURE_SIDE},
+                  .wrap = {true, true, true},
+                  .smoothing = ROCK_TEXTURE_SMOOTHING,
+                  .seed = ROCK_TEXTURE_SEED},
+        .gradient = &gradient_terrain_rock_snow,
+    },
+};
+
+#if MM_DEV
+const char *const film_texture_names[FILM_TEXTURE_COUNT] = {
+    [FILM_TEXTURE_ROCK] = "rock",
+};
+#endif
+
+static GLuint build_texture(const texture_desc *desc)
+{
+    uint8_t *texels = malloc(texture_bytes(desc));
+    float *scratch = malloc(texture_scratch_bytes(desc));
+    texture_generate(desc, texels, scratch);
+    const int *size = desc->noise.size;
+    GLuint texture = desc->noise.dims == 3 ? gfx_texture_3d(size[0], size[1], size[2], texels)
+                                           : gfx_texture_2d(size[0], size[1], texels);
+    free(texels);
+    free(scratch);
+    return texture;
+}
+
 bool film_gpu_init(film_gpu *gpu, film_progress_fn progress, void *user)
 {
     memset(gpu, 0, sizeof *gpu);
@@ -186,12 +227,16 @@ bool film_gpu_init(film_gpu *gpu, film_progress_fn progress, void *user)
         return false;
     if (progress)
         progress(0.1f, user);
-    gpu->sky_program = gfx_program(shader_sky_vs, shader_sky_fs);
-    gpu->lit_program = gfx_program(shader_lit_vs, shader_lit_fs);
-    if (!gpu->sky_program || !gpu->lit_program)
+    if (!render_init())
         return false;
     if (progress)
         progress(0.4f, user);
+    if (!text_init(&gpu->text))
+        return false;
+    for (int i = 0; i < FILM_TEXTURE_COUNT; i++)
+        gpu->textures[i] = build_texture(&film_textures[i]);
+    if (progress)
+        progress(0.7f, user);
     gpu->ground = build_ground();
     if (progress)
         progress(0.9f, user);
@@ -205,18 +250,39 @@ void film_gpu_free(film_gpu *gpu)
 {
     gfx_mesh_free(&gpu->ground);
     gfx_mesh_free(&gpu->cube);
-    glDeleteProgram(gpu->sky_program);
-    glDeleteProgram(gpu->lit_program);
+    render_free();
     glDeleteProgram(gpu->overlay_program);
+    glDeleteTextures(FILM_TEXTURE_COUNT, gpu->textures);
+    text_free(&gpu->text);
     glDeleteVertexArrays(1, &gpu->empty_vertex_array);
 }
 
 /* ------------------------------------------------------------ drawing */
 
-static void uniform_vec3(GLuint program, const char *name, const float *v)
+/* The beat's caption near the bottom, fading in after the beat starts and
+ * out before it ends. */
+static void draw_caption(const film_gpu *gpu, int beat, float t, gfx_viewport view)
 {
-    glUniform3f(glGetUniformLocation(program, name), v[0], v[1], v[2]);
+    const char *line = narration_lines[beat];
+    if (!line[0])
+        return;
+    float start = story_beat_start_seconds(beat);
+    float end = beat + 1 < BEAT_COUNT ? story_beat_start_seconds(beat + 1) : story_end_seconds;
+    float fade_in = (t - start) / CAPTION_FADE_S, fade_out = (end - t) / CAPTION_FADE_S;
+    float alpha = fminf(fminf(fade_in, fade_out), 1.0f);
+    if (alpha <= 0)
+        return;
+    float scale = (float)text_caption_scale(view.height);
+    float width, height;
+    font_measure(line, scale, &width, &height);
+    float y = view.height * (1.0f - CAPTION_BOTTOM_MARGIN) - height;
+    /* A dark copy one pixel down-right keeps white text legible on snow. */
+    const float shadow[4] = {0.02f, 0.03f, 0.06f, alpha * 0.8f}, ink[4] = {1, 1, 1, alpha};
+    text_draw(&gpu->text, line, view.width * 0.5f + scale, y + scale, scale, FONT_ALIGN_CENTER_X, shadow,
+              view.width, view.height);
+    text_draw(&gpu->text, line, view.width * 0.5f, y, scale, FONT_ALIGN_CENTER_X, ink, view.width, view.height);
 }
+
 
 void film_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, int width, int height)
 {
@@ -224,63 +290,52 @@ void film_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, in
     float t = (float)((double)time_us * 1e-6);
     gfx_viewport view = gfx_letterbox(width, height);
 
+    /* Black bars first; the renderer then draws inside the picture only. */
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, width, height);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glViewport(view.x, view.y, view.width, view.height);
 
     float orbit = t * CAMERA_ORBIT_RAD_S;
     vec3 eye = vec3_make(sinf(orbit) * CAMERA_ORBIT_RADIUS_M, 3.2f, cosf(orbit) * CAMERA_ORBIT_RADIUS_M);
     eye.y += ground_height(eye.x, eye.z);
-    vec3 target = vec3_make(0, 1.6f, 0);
-    const float fov_y = 0.9f, aspect = (float)MM_ASPECT_W / MM_ASPECT_H;
-    mat4 view_projection = mat4_mul(mat4_perspective(fov_y, aspect, 0.1f, 500.0f),
-                                    mat4_look_at(eye, target, vec3_make(0, 1, 0)));
-    vec3 forward = vec3_normalize(vec3_sub(target, eye));
-    vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
-    vec3 up = vec3_cross(right, forward);
-    float tan_y = tanf(fov_y * 0.5f);
-    right = vec3_scale(right, tan_y * aspect);
-    up = vec3_scale(up, tan_y);
-    const float sun[3] = {-0.45f, 0.35f, -0.82f};
-    float sun_length = sqrtf(sun[0] * sun[0] + sun[1] * sun[1] + sun[2] * sun[2]);
-    float sun_direction[3] = {sun[0] / sun_length, sun[1] / sun_length, sun[2] / sun_length};
-
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(gpu->sky_program);
-    uniform_vec3(gpu->sky_program, "u_ray_forward", &forward.x);
-    uniform_vec3(gpu->sky_program, "u_ray_right", &right.x);
-    uniform_vec3(gpu->sky_program, "u_ray_up", &up.x);
-    uniform_vec3(gpu->sky_program, "u_sun_direction", sun_direction);
-    uniform_vec3(gpu->sky_program, "u_zenith", beat->sky_zenith);
-    uniform_vec3(gpu->sky_program, "u_horizon", beat->sky_horizon);
-    glBindVertexArray(gpu->empty_vertex_array);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_CULL_FACE);
-    GLuint lit = gpu->lit_program;
-    glUseProgram(lit);
-    glUniformMatrix4fv(glGetUniformLocation(lit, "u_view_projection"), 1, GL_FALSE, view_projection.m);
-    uniform_vec3(lit, "u_sun_direction", sun_direction);
-    uniform_vec3(lit, "u_camera", &eye.x);
-    uniform_vec3(lit, "u_horizon", beat->sky_horizon);
-    glUniform1f(glGetUniformLocation(lit, "u_fog_density"), FOG_DENSITY_PER_M);
-    GLint model = glGetUniformLocation(lit, "u_model"), tint = glGetUniformLocation(lit, "u_tint");
-
-    mat4 identity = mat4_identity();
-    glUniformMatrix4fv(model, 1, GL_FALSE, identity.m);
-    glUniform4f(tint, 1, 1, 1, 1);
-    gfx_mesh_draw(&gpu->ground);
-
+    render_frame frame = {
+        .eye = eye,
+        .target = vec3_make(0, 1.6f, 0),
+        .fov_y = CAMERA_FOV_Y_RAD,
+        .sun_direction = vec3_normalize(vec3_make(-0.45f, 0.45f, -0.80f)),
+        .zenith = vec3_make(beat->sky_zenith[0], beat->sky_zenith[1], beat->sky_zenith[2]),
+        .horizon = vec3_make(beat->sky_horizon[0], beat->sky_horizon[1], beat->sky_horizon[2]),
+        .fog_density = FOG_DENSITY_PER_M,
+        .sky = true,
+        .viewport = view,
+    };
+    const render_material ground = {
+        .tint = {1, 1, 1, 1},
+        .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],
+        .detail_per_m = ROCK_TEXTURE_PER_M,
+        .detail_amount = 1,
+        .detail_steep_only = true,
+    };
+    const render_material cube = {
+        .tint = {beat->object_tint[0], beat->object_tint[1], beat->object_tint[2], 1},
+    };
     vec3 cube_at = vec3_make(world->cube_position[0], world->cube_position[1], world->cube_position[2]);
     mat4 placement = mat4_placement(cube_at, world->cube_yaw, world->cube_yaw * 0.3f, 1.0f);
-    glUniformMatrix4fv(model, 1, GL_FALSE, placement.m);
-    glUniform4f(tint, beat->object_tint[0], beat->object_tint[1], beat->object_tint[2], 1);
-    gfx_mesh_draw(&gpu->cube);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_DEPTH_TEST);
+    mat4 identity = mat4_identity();
+
+    render_begin(&frame);
+    for (int pass = RENDER_PASS_SHADOW; pass <= RENDER_PASS_COLOR; pass++) {
+        if (pass == RENDER_PASS_SHADOW)
+            render_shadow_pass();
+        else
+            render_color_pass();
+        render_mesh(&gpu->ground, &identity, &ground);
+        render_mesh(&gpu->cube, &placement, &cube);
+    }
+    render_end();
+    glViewport(view.x, view.y, view.width, view.height);
+    draw_caption(gpu, world->beat, t, view);
 }
 
 static void draw_rect(GLuint program, float x, float y, float w, float h, float r, float g, float b)

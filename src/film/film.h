@@ -15,9 +15,12 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "config.h"
 #include "core/calendar.h"
 #include "core/clock.h"
+#include "gen/texture.h"
 #include "gfx/gfx.h"
+#include "text/text.h"
 
 typedef struct film_world {
     bool started;
@@ -31,10 +34,23 @@ typedef struct film_world {
     float cube_yaw, cube_spin;
 } film_world;
 
+/* Every texture the film generates at start-up, described as data: the
+ * benchmark builds the same table. */
+typedef enum film_texture_id {
+    FILM_TEXTURE_ROCK,      /* 3-D rock and snow, sampled at world position */
+    FILM_TEXTURE_COUNT
+} film_texture_id;
+extern const texture_desc film_textures[FILM_TEXTURE_COUNT];
+#if MM_DEV
+extern const char *const film_texture_names[FILM_TEXTURE_COUNT];
+#endif
+
 typedef struct film_gpu {
-    GLuint sky_program, lit_program, overlay_program;
+    GLuint overlay_program;
     GLuint empty_vertex_array;
     gfx_mesh ground, cube;
+    GLuint textures[FILM_TEXTURE_COUNT];
+    text_renderer text;
 } film_gpu;
 
 /* Called between precalc stages with the fraction done (0..1]. */

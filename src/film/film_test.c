@@ -70,7 +70,7 @@ static void beats_start_on_their_table_times(void **state)
 {
     for (int beat = 1; beat < BEAT_COUNT; beat++) {
         static film_world before, after;
-        int64_t start_us = (int64_t)(story_beats[beat].start_seconds * 1e6);
+        int64_t start_us = (int64_t)(story_beat_start_seconds(beat) * 1e6);
         memset(&before, 0, sizeof before);
         memset(&after, 0, sizeof after);
         film_world_advance(&before, start_us - CLOCK_STEP_US);

@@ -72,9 +72,22 @@ gfx_mesh gfx_mesh_upload(const gfx_vertex *vertices, int vertex_count, const uin
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(gfx_vertex), (void *)offsetof(gfx_vertex, normal));
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(gfx_vertex), (void *)offsetof(gfx_vertex, color));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(gfx_vertex), (void *)offsetof(gfx_vertex, uv));
     glBindVertexArray(0);
     mesh.index_count = index_count;
     return mesh;
+}
+
+gfx_mesh gfx_mesh_from_geometry(const geometry *g)
+{
+    return gfx_mesh_upload(g->vertices, g->vertex_count, g->indices, g->index_count);
+}
+
+void gfx_mesh_update_vertices(const gfx_mesh *mesh, const gfx_vertex *vertices, int vertex_count)
+{
+    glBindBuffer(GL_ARRAY_BUFFER, mesh->vertex_buffer);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(vertex_count * sizeof *vertices), vertices, GL_DYNAMIC_DRAW);
 }
 
 void gfx_mesh_draw(const gfx_mesh *mesh)
@@ -104,6 +117,52 @@ gfx_viewport gfx_letterbox(int framebuffer_width, int framebuffer_height)
         v.y = (framebuffer_height - v.height) / 2;
     }
     return v;
+}
+
+static GLuint gfx_texture_begin(GLenum kind)
+{
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(kind, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    return texture;
+}
+
+static void gfx_texture_mipmaps(GLenum kind)
+{
+    glTexParameteri(kind, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(kind, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(kind, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(kind, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(kind, GL_TEXTURE_WRAP_R, GL_REPEAT);
+    glGenerateMipmap(kind);
+}
+
+GLuint gfx_texture_2d(int width, int height, const uint8_t *rgba)
+{
+    GLuint texture = gfx_texture_begin(GL_TEXTURE_2D);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    gfx_texture_mipmaps(GL_TEXTURE_2D);
+    return texture;
+}
+
+GLuint gfx_texture_3d(int width, int height, int depth, const uint8_t *rgba)
+{
+    GLuint texture = gfx_texture_begin(GL_TEXTURE_3D);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, width, height, depth, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    gfx_texture_mipmaps(GL_TEXTURE_3D);
+    return texture;
+}
+
+GLuint gfx_texture_2d_r8_nearest(int width, int height, const uint8_t *texels)
+{
+    GLuint texture = gfx_texture_begin(GL_TEXTURE_2D);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, width, height, 0, GL_RED, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
 }
 
 bool gfx_target_create(gfx_target *target, int width, int height)

@@ -4,8 +4,9 @@
  *     gfx_mesh mesh = gfx_mesh_upload(vertices, vertex_count, indices, index_count);
  *     gfx_mesh_draw(&mesh);
  *
- * Vertices are gfx_vertex (position, normal, colour) for every mesh, which
- * keeps one vertex layout and one upload path for the whole intro. Shader
+ * Vertices are gfx_vertex (position, normal, colour; gfx/geometry.h) for
+ * every mesh, which keeps one vertex layout and one upload path for the
+ * whole intro. Shader
  * sources carry no #version line: gfx_program prepends the desktop one, and
  * the test suite validates the same sources as GLSL ES 3.00.
  */
@@ -15,13 +16,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "gfx/geometry.h"
 #include "gfx/gl.h"
-
-typedef struct gfx_vertex {
-    float position[3];
-    float normal[3];
-    float color[4];
-} gfx_vertex;
 
 typedef struct gfx_mesh {
     GLuint vertex_array, vertex_buffer, index_buffer;
@@ -34,6 +30,11 @@ GLuint gfx_program(const char *vertex_source, const char *fragment_source);
 
 gfx_mesh gfx_mesh_upload(const gfx_vertex *vertices, int vertex_count, const uint32_t *indices,
                          int index_count);
+/* Uploads a CPU geometry (see geometry.h). */
+gfx_mesh gfx_mesh_from_geometry(const geometry *g);
+/* Replaces the vertices of a mesh made from the same number of vertices:
+ * the per-frame path for simulated meshes such as the flag. */
+void gfx_mesh_update_vertices(const gfx_mesh *mesh, const gfx_vertex *vertices, int vertex_count);
 void gfx_mesh_draw(const gfx_mesh *mesh);
 void gfx_mesh_free(gfx_mesh *mesh);
 
@@ -43,6 +44,14 @@ typedef struct gfx_viewport {
     int x, y, width, height;
 } gfx_viewport;
 gfx_viewport gfx_letterbox(int framebuffer_width, int framebuffer_height);
+
+/* Textures from caller-owned RGBA8 texels (x fastest). Mipmapped, trilinear
+ * and repeating: every generated texture tiles. */
+GLuint gfx_texture_2d(int width, int height, const uint8_t *rgba);
+GLuint gfx_texture_3d(int width, int height, int depth, const uint8_t *rgba);
+/* One 8-bit channel, nearest filtering, no mipmaps: crisp bitmap glyphs at
+ * any integer scale. */
+GLuint gfx_texture_2d_r8_nearest(int width, int height, const uint8_t *texels);
 
 /* An offscreen colour + depth framebuffer for stills and capture. */
 typedef struct gfx_target {

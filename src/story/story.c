@@ -1,37 +1,38 @@
 #include "story/story.h"
 
-/* Times are placeholders for the first cut; the story issue sets the real
- * pacing. Colours give every beat its own mood in the placeholder scene. */
+/* Bars are the first cut's pacing (the story issue refines it); the song is
+ * written to the same bars. Colours give every beat its own mood in the
+ * placeholder scene. */
 const story_beat story_beats[BEAT_COUNT] = {
-    /* start  id              title */
-    {0.0f, "prologue", "The engine fails and the narrator bails out",
+    /* bar, id, title, sky zenith, sky horizon, subject tint */
+    {0, "prologue", "The engine fails and the narrator bails out",
      {0.10f, 0.14f, 0.30f}, {0.55f, 0.45f, 0.45f}, {0.9f, 0.5f, 0.3f}},
-    {14.0f, "flight", "A flight low over the mountains, ending in the fall",
+    {6, "flight", "A flight low over the mountains, ending in the fall",
      {0.16f, 0.30f, 0.62f}, {0.78f, 0.84f, 0.90f}, {0.9f, 0.9f, 0.9f}},
-    {30.0f, "wilderness", "Alone in the snowy wilderness: find the chalet",
+    {13, "wilderness", "Alone in the snowy wilderness: find the chalet",
      {0.20f, 0.34f, 0.60f}, {0.82f, 0.87f, 0.92f}, {1.0f, 1.0f, 1.0f}},
-    {44.0f, "journey", "The journey through the mountains, and its mishaps",
+    {19, "journey", "The journey through the mountains, and its mishaps",
      {0.22f, 0.30f, 0.46f}, {0.70f, 0.74f, 0.80f}, {0.8f, 0.85f, 1.0f}},
-    {80.0f, "missing-mesh", "Where the chalet should be: CHALET: MISSING MESH",
+    {34, "missing-mesh", "Where the chalet should be: CHALET: MISSING MESH",
      {0.20f, 0.30f, 0.55f}, {0.80f, 0.84f, 0.90f}, {1.0f, 0.0f, 1.0f}},
-    {96.0f, "memory", "The search for the place: UNINITIALIZED MEMORY",
+    {41, "memory", "The search for the place: UNINITIALIZED MEMORY",
      {0.12f, 0.16f, 0.30f}, {0.50f, 0.52f, 0.60f}, {0.6f, 1.0f, 0.6f}},
-    {110.0f, "fall", "A fall through black space full of ones and zeros",
+    {47, "fall", "A fall through black space full of ones and zeros",
      {0.0f, 0.0f, 0.0f}, {0.02f, 0.03f, 0.02f}, {0.6f, 1.0f, 0.6f}},
-    {124.0f, "segfault", "Landing on the digit 2: SEGMENTATION FAULT",
+    {53, "segfault", "Landing on the digit 2: SEGMENTATION FAULT",
      {0.0f, 0.0f, 0.0f}, {0.10f, 0.02f, 0.02f}, {1.0f, 0.2f, 0.2f}},
-    {132.0f, "crash", "A fake system crash: the blue screen",
+    {56, "crash", "A fake system crash: the blue screen",
      {0.0f, 0.0f, 0.67f}, {0.0f, 0.0f, 0.67f}, {1.0f, 1.0f, 1.0f}},
-    {142.0f, "credits", "Closing credits. The end",
+    {60, "credits", "Closing credits. The end",
      {0.02f, 0.02f, 0.04f}, {0.08f, 0.08f, 0.12f}, {0.9f, 0.9f, 0.9f}},
 };
 
-const float story_end_seconds = 156.0f;
+const float story_end_seconds = STORY_BAR_SECONDS(STORY_END_BAR);
 
 story_beat_id story_beat_at(float seconds)
 {
     int beat = 0;
-    while (beat + 1 < BEAT_COUNT && seconds >= story_beats[beat + 1].start_seconds)
+    while (beat + 1 < BEAT_COUNT && seconds >= story_beat_start_seconds(beat + 1))
         beat++;
     return (story_beat_id)beat;
 }

@@ -1,11 +1,22 @@
 /* story.h — the film as a table (SPEC section 2).
  *
- * Ten beats in the order they play. Each beat starts at a time in seconds and
- * runs until the next one; the film ends at story_end_seconds. Scene code
+ * Ten beats in the order they play. Each beat starts on a bar of the music
+ * and runs until the next one; the film ends at STORY_END_BAR. Times in
+ * seconds follow from the tempo, so picture and soundtrack share one grid:
+ * story events can be placed in bars and beats or in seconds. Scene code
  * reads this table and never hides a time of its own.
  */
 #ifndef MM_STORY_H
 #define MM_STORY_H
+
+/* Musical time: 100 beats a minute in 4/4, so a bar is 2.4 s. */
+#define STORY_BPM 100
+#define STORY_BEATS_PER_BAR 4
+#define STORY_SECONDS_PER_BAR (60.0f * STORY_BEATS_PER_BAR / STORY_BPM)
+#define STORY_END_BAR 66
+
+/* Film time of a bar (and a beat inside it), in seconds. */
+#define STORY_BAR_SECONDS(bar) ((bar) * STORY_SECONDS_PER_BAR)
 
 typedef enum story_beat_id {
     BEAT_PROLOGUE,
@@ -22,7 +33,7 @@ typedef enum story_beat_id {
 } story_beat_id;
 
 typedef struct story_beat {
-    float start_seconds;
+    int start_bar;
     const char *id;     /* stable name for tools and tests: "journey" */
     const char *title;  /* one line for --timeline */
     /* Placeholder-scene look until each beat has its own scene. */
@@ -32,6 +43,11 @@ typedef struct story_beat {
 
 extern const story_beat story_beats[BEAT_COUNT];
 extern const float story_end_seconds;
+
+static inline float story_beat_start_seconds(int beat)
+{
+    return STORY_BAR_SECONDS(story_beats[beat].start_bar);
+}
 
 /* The beat playing at film time t (the last beat after the end). */
 story_beat_id story_beat_at(float seconds);

@@ -1,19 +1,25 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
+layout(location = 3) in vec2 a_uv;
 uniform mat4 u_view_projection;
 uniform mat4 u_model;
+uniform mat4 u_shadow_matrix;   // world to shadow-map texture space
 out vec3 v_world;
 out vec3 v_normal;
 out vec4 v_color;
+out vec2 v_uv;
+out vec3 v_shadow;
 
 void main()
 {
     vec4 world = u_model * vec4(a_position, 1.0);
     v_world = world.xyz;
-    // Placements use uniform scale only, so the model matrix itself
-    // transforms normals correctly.
+    // Placements use uniform scale (or a mirror), so the model matrix
+    // itself carries normals correctly.
     v_normal = mat3(u_model) * a_normal;
     v_color = a_color;
+    v_uv = a_uv;
+    v_shadow = (u_shadow_matrix * world).xyz;
     gl_Position = u_view_projection * world;
 }

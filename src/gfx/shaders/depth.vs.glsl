@@ -1,0 +1,9 @@
+// Shadow pass: positions only, seen from the sun.
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_view_projection;
+uniform mat4 u_model;
+
+void main()
+{
+    gl_Position = u_view_projection * u_model * vec4(a_position, 1.0);
+}

@@ -1,0 +1,319 @@
+#include "render/render.h"
+
+#include <string.h>
+
+#include "shaders.h"
+
+#define RENDER_SHADOW_DEPTH_M 600.0f   /* sun-space depth range of the map */
+#define RENDER_NEAR_M 0.1f
+#define RENDER_FAR_M 2000.0f
+#define RENDER_MAX_POINTS 8192
+
+typedef struct render_lit_uniforms {
+    GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
+        detail, detail_per_m, detail_amount, detail_offset, detail_steep_only, surface, surface_amount,
+        shadow_map, shadow_texel;
+} render_lit_uniforms;
+
+static struct {
+    GLuint lit_program, depth_program, sky_program, points_program;
+    render_lit_uniforms lit;
+    GLint depth_view_projection, depth_model;
+    GLuint shadow_framebuffer, shadow_texture;
+    GLuint empty_vertex_array, points_vertex_array, points_buffer;
+    GLuint white_texture_2d, white_texture_3d;
+    render_frame frame;
+    render_pass pass;
+    mat4 view_projection, sun_view_projection, shadow_matrix;
+    GLint target_framebuffer;
+} render;
+
+static void render_lit_locations(void)
+{
+    GLuint p = render.lit_program;
+    render_lit_uniforms *u = &render.lit;
+#define LOCATE(field) u->field = glGetUniformLocation(p, "u_" #field)
+    LOCATE(view_projection);
+    LOCATE(model);
+    LOCATE(shadow_matrix);
+    LOCATE(sun_direction);
+    LOCATE(camera);
+    LOCATE(horizon);
+    LOCATE(tint);
+    LOCATE(fog_density);
+    LOCATE(unlit);
+    LOCATE(detail);
+    LOCATE(detail_per_m);
+    LOCATE(detail_amount);
+    LOCATE(detail_offset);
+    LOCATE(detail_steep_only);
+    LOCATE(surface);
+    LOCATE(surface_amount);
+    LOCATE(shadow_map);
+    LOCATE(shadow_texel);
+#undef LOCATE
+}
+
+bool render_init(void)
+{
+    memset(&render, 0, sizeof render);
+    render.lit_program = gfx_program(shader_lit_vs, shader_lit_fs);
+    render.depth_program = gfx_program(shader_depth_vs, shader_depth_fs);
+    render.sky_program = gfx_program(shader_sky_vs, shader_sky_fs);
+    render.points_program = gfx_program(shader_points_vs, shader_points_fs);
+    if (!render.lit_program || !render.depth_program || !render.sky_program || !render.points_program)
+        return false;
+    render_lit_locations();
+    render.depth_view_projection = glGetUniformLocation(render.depth_program, "u_view_projection");
+    render.depth_model = glGetUniformLocation(render.depth_program, "u_model");
+
+    /* Unused samplers still need a complete texture bound: a white texel. */
+    static const uint8_t white[4] = {255, 255, 255, 255};
+    render.white_texture_2d = gfx_texture_2d(1, 1, white);
+    render.white_texture_3d = gfx_texture_3d(1, 1, 1, white);
+
+    glGenTextures(1, &render.shadow_texture);
+    glBindTexture(GL_TEXTURE_2D, render.shadow_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, RENDER_SHADOW_MAP_SIZE, RENDER_SHADOW_MAP_SIZE, 0,
+                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    /* Hardware depth comparison: linear filtering then blends the 0/1
+     * results of neighbouring texels (soft shadow edges for free). */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glGenFramebuffers(1, &render.shadow_framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, render.shadow_framebuffer);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, render.shadow_texture, 0);
+    const GLenum none = GL_NONE;
+    glDrawBuffers(1, &none);
+    glReadBuffer(GL_NONE);
+    bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    glGenVertexArrays(1, &render.empty_vertex_array);
+    glGenVertexArrays(1, &render.points_vertex_array);
+    glBindVertexArray(render.points_vertex_array);
+    glGenBuffers(1, &render.points_buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, render.points_buffer);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float), 0);
+    glBindVertexArray(0);
+    return complete;
+}
+
+void render_free(void)
+{
+    glDeleteProgram(render.lit_program);
+    glDeleteProgram(render.depth_program);
+    glDeleteProgram(render.sky_program);
+    glDeleteProgram(render.points_program);
+    glDeleteFramebuffers(1, &render.shadow_framebuffer);
+    glDeleteTextures(1, &render.shadow_texture);
+    glDeleteTextures(1, &render.white_texture_2d);
+    glDeleteTextures(1, &render.white_texture_3d);
+    glDeleteBuffers(1, &render.points_buffer);
+    glDeleteVertexArrays(1, &render.points_vertex_array);
+    glDeleteVertexArrays(1, &render.empty_vertex_array);
+}
+
+render_pass render_current_pass(void)
+{
+    return render.pass;
+}
+
+const render_frame *render_current_frame(void)
+{
+    return &render.frame;
+}
+
+mat4 render_view_projection(void)
+{
+    return render.pass == RENDER_PASS_SHADOW ? render.sun_view_projection : render.view_projection;
+}
+
+/* The sun's orthographic view of a square of ground around the point the
+ * camera looks at, snapped to whole shadow-map texels so shadows do not
+ * shimmer as the camera moves. */
+static void render_setup_sun(const render_frame *f)
+{
+    vec3 forward = vec3_normalize(vec3_sub(f->target, f->eye));
+    vec3 focus = vec3_add(f->eye, vec3_scale(forward, RENDER_SHADOW_EXTENT_M * 0.35f));
+    vec3 up = fabsf(f->sun_direction.y) > 0.99f ? vec3_make(0, 0, 1) : vec3_make(0, 1, 0);
+    mat4 sun_view = mat4_look_at(vec3_make(0, 0, 0), vec3_scale(f->sun_direction, -1), up);
+    vec3 focus_in_sun = mat4_transform_point(&sun_view, focus);
+    float texel = RENDER_SHADOW_EXTENT_M / RENDER_SHADOW_MAP_SIZE;
+    focus_in_sun.x = floorf(focus_in_sun.x / texel) * texel;
+    focus_in_sun.y = floorf(focus_in_sun.y / texel) * texel;
+    float half = RENDER_SHADOW_EXTENT_M * 0.5f;
+    mat4 projection = mat4_ortho(focus_in_sun.x - half, focus_in_sun.x + half, focus_in_sun.y - half,
+                                 focus_in_sun.y + half, -focus_in_sun.z - RENDER_SHADOW_DEPTH_M * 0.5f,
+                                 -focus_in_sun.z + RENDER_SHADOW_DEPTH_M * 0.5f);
+    render.sun_view_projection = mat4_mul(projection, sun_view);
+    /* Clip space -1..1 to texture space 0..1. */
+    const mat4 to_texture = {{0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1}};
+    render.shadow_matrix = mat4_mul(to_texture, render.sun_view_projection);
+}
+
+void render_begin(const render_frame *frame)
+{
+    render.frame = *frame;
+    const gfx_viewport *v = &frame->viewport;
+    float aspect = (float)v->width / (float)(v->height > 0 ? v->height : 1);
+    render.view_projection = mat4_mul(mat4_perspective(frame->fov_y, aspect, RENDER_NEAR_M, RENDER_FAR_M),
+                                      mat4_look_at(frame->eye, frame->target, vec3_make(0, 1, 0)));
+    render_setup_sun(frame);
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &render.target_framebuffer);
+}
+
+void render_shadow_pass(void)
+{
+    render.pass = RENDER_PASS_SHADOW;
+    glBindFramebuffer(GL_FRAMEBUFFER, render.shadow_framebuffer);
+    glViewport(0, 0, RENDER_SHADOW_MAP_SIZE, RENDER_SHADOW_MAP_SIZE);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 4.0f);
+    glUseProgram(render.depth_program);
+    glUniformMatrix4fv(render.depth_view_projection, 1, GL_FALSE, render.sun_view_projection.m);
+}
+
+static void render_draw_sky(void)
+{
+    const render_frame *f = &render.frame;
+    vec3 forward = vec3_normalize(vec3_sub(f->target, f->eye));
+    vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
+    vec3 up = vec3_cross(right, forward);
+    float tan_y = tanf(f->fov_y * 0.5f), aspect = (float)f->viewport.width / (float)f->viewport.height;
+    right = vec3_scale(right, tan_y * aspect);
+    up = vec3_scale(up, tan_y);
+    GLuint p = render.sky_program;
+    glUseProgram(p);
+    glUniform3fv(glGetUniformLocation(p, "u_ray_forward"), 1, &forward.x);
+    glUniform3fv(glGetUniformLocation(p, "u_ray_right"), 1, &right.x);
+    glUniform3fv(glGetUniformLocation(p, "u_ray_up"), 1, &up.x);
+    glUniform3fv(glGetUniformLocation(p, "u_sun_direction"), 1, &f->sun_direction.x);
+    glUniform3fv(glGetUniformLocation(p, "u_zenith"), 1, &f->zenith.x);
+    glUniform3fv(glGetUniformLocation(p, "u_horizon"), 1, &f->horizon.x);
+    glBindVertexArray(render.empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void render_color_pass(void)
+{
+    const render_frame *f = &render.frame;
+    render.pass = RENDER_PASS_COLOR;
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)render.target_framebuffer);
+    glViewport(f->viewport.x, f->viewport.y, f->viewport.width, f->viewport.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(f->viewport.x, f->viewport.y, f->viewport.width, f->viewport.height);
+    glClearColor(f->horizon.x, f->horizon.y, f->horizon.z, 1);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_DEPTH_TEST);
+    if (f->sky)
+        render_draw_sky();
+    glEnable(GL_DEPTH_TEST);
+
+    GLuint p = render.lit_program;
+    const render_lit_uniforms *u = &render.lit;
+    glUseProgram(p);
+    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, render.view_projection.m);
+    glUniformMatrix4fv(u->shadow_matrix, 1, GL_FALSE, render.shadow_matrix.m);
+    glUniform3fv(u->sun_direction, 1, &f->sun_direction.x);
+    glUniform3fv(u->camera, 1, &f->eye.x);
+    glUniform3fv(u->horizon, 1, &f->horizon.x);
+    glUniform1f(u->fog_density, f->fog_density);
+    glUniform1i(u->detail, 0);
+    glUniform1i(u->surface, 1);
+    glUniform1i(u->shadow_map, 2);
+    glUniform1f(u->shadow_texel, 1.0f / RENDER_SHADOW_MAP_SIZE);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, render.shadow_texture);
+}
+
+void render_end(void)
+{
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material *material)
+{
+    if (material->double_sided)
+        glDisable(GL_CULL_FACE);
+    else
+        glEnable(GL_CULL_FACE);
+    if (render.pass == RENDER_PASS_SHADOW) {
+        if (material->no_shadow || material->tint[3] < 1)
+            return;
+        glUniformMatrix4fv(render.depth_model, 1, GL_FALSE, model->m);
+        gfx_mesh_draw(mesh);
+        return;
+    }
+    const render_lit_uniforms *u = &render.lit;
+    glUniformMatrix4fv(u->model, 1, GL_FALSE, model->m);
+    glUniform4fv(u->tint, 1, material->tint);
+    glUniform1f(u->unlit, material->unlit ? 1.0f : 0.0f);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_3D, material->detail_texture ? material->detail_texture : render.white_texture_3d);
+    glUniform1f(u->detail_amount, material->detail_texture ? material->detail_amount : 0.0f);
+    glUniform1f(u->detail_per_m, material->detail_per_m);
+    glUniform3fv(u->detail_offset, 1, &material->detail_offset.x);
+    glUniform1f(u->detail_steep_only, material->detail_steep_only ? 1.0f : 0.0f);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, material->surface_texture ? material->surface_texture : render.white_texture_2d);
+    glUniform1f(u->surface_amount, material->surface_texture ? 1.0f : 0.0f);
+    bool blend = material->tint[3] < 1;
+    if (blend) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+    }
+    gfx_mesh_draw(mesh);
+    if (blend) {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+    }
+}
+
+void render_points(const float *points_xyzw, int count, const float rgba[4])
+{
+    if (render.pass != RENDER_PASS_COLOR || count <= 0)
+        return;
+    if (count > RENDER_MAX_POINTS)
+        count = RENDER_MAX_POINTS;
+    const render_frame *f = &render.frame;
+    GLuint p = render.points_program;
+    glUseProgram(p);
+    glUniformMatrix4fv(glGetUniformLocation(p, "u_view_projection"), 1, GL_FALSE, render.view_projection.m);
+    glUniform3fv(glGetUniformLocation(p, "u_camera"), 1, &f->eye.x);
+    glUniform3fv(glGetUniformLocation(p, "u_horizon"), 1, &f->horizon.x);
+    glUniform1f(glGetUniformLocation(p, "u_fog_density"), f->fog_density);
+    glUniform4fv(glGetUniformLocation(p, "u_color"), 1, rgba);
+    /* A point of w metres at 1 m covers w * this many pixels. */
+    float pixels_per_metre = (float)f->viewport.height / (2.0f * tanf(f->fov_y * 0.5f));
+    glUniform1f(glGetUniformLocation(p, "u_pixels_per_metre_at_1m"), pixels_per_metre);
+    glBindVertexArray(render.points_vertex_array);
+    glBindBuffer(GL_ARRAY_BUFFER, render.points_buffer);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * 4 * sizeof(float)), points_xyzw, GL_STREAM_DRAW);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glDrawArrays(GL_POINTS, 0, count);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    /* Back to the mesh program for whatever is drawn next. */
+    glUseProgram(render.lit_program);
+}

@@ -1,0 +1,75 @@
+/* render.h — the renderer every scene object draws through.
+ *
+ * One frame is: render_begin (camera, sun, fog), a shadow pass in which the
+ * objects that cast shadows draw themselves into the sun's depth map, then
+ * the colour pass (sky first, then objects, transparent ones last), then
+ * overlays. Objects call render_mesh / render_points and never touch GL
+ * state themselves, so the same draw function serves both passes.
+ *
+ *     render_begin(&frame);
+ *     render_shadow_pass();     models_draw(world, n, &view);  // casters
+ *     render_color_pass();      models_draw(world, n, &view);
+ *     render_end();
+ *
+ * All state is one static struct (sokol habit); render_init makes the
+ * programs and the shadow map once, at precalc.
+ */
+#ifndef MM_RENDER_H
+#define MM_RENDER_H
+
+#include <stdbool.h>
+
+#include "core/mathlib.h"
+#include "gfx/gfx.h"
+
+/* Side of the square sun depth map, and the ground it covers. */
+#define RENDER_SHADOW_MAP_SIZE 2048
+#define RENDER_SHADOW_EXTENT_M 160.0f
+
+typedef enum render_pass {
+    RENDER_PASS_SHADOW,
+    RENDER_PASS_COLOR,
+} render_pass;
+
+typedef struct render_material {
+    float tint[4];              /* multiplies the vertex colour; a < 1 blends */
+    bool unlit;                 /* emissive: ignores sun, sky and shadow */
+    bool double_sided;          /* no back-face culling (leaves, cloth, ice) */
+    bool no_shadow;             /* does not cast a shadow */
+    GLuint detail_texture;      /* 3-D, sampled at world position; 0 = none */
+    float detail_per_m;
+    float detail_amount;        /* 0..1 */
+    bool detail_steep_only;     /* rock on slopes, snow on the flats */
+    vec3 detail_offset;         /* moves the texture (animated surfaces) */
+    GLuint surface_texture;     /* 2-D, through the vertex uv; 0 = none */
+} render_material;
+
+typedef struct render_frame {
+    vec3 eye, target;
+    float fov_y;                /* radians */
+    vec3 sun_direction;         /* towards the sun */
+    vec3 zenith, horizon;       /* sky colours; the horizon is also the fog */
+    float fog_density;          /* per metre */
+    bool sky;                   /* false: clear to the horizon colour instead */
+    gfx_viewport viewport;      /* where the picture goes in the framebuffer */
+} render_frame;
+
+bool render_init(void);
+void render_free(void);
+
+void render_begin(const render_frame *frame);
+void render_shadow_pass(void);
+void render_color_pass(void);
+void render_end(void);
+
+render_pass render_current_pass(void);
+const render_frame *render_current_frame(void);
+mat4 render_view_projection(void);
+
+void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material *material);
+
+/* Points: xyz position and w = size in metres, `count` of them, one colour;
+ * drawn in the colour pass only, blended, no depth writes. */
+void render_points(const float *points_xyzw, int count, const float rgba[4]);
+
+#endif
