@@ -24,7 +24,7 @@ int main(int argc, char **argv)
         return 0;
     case CLI_TIMELINE:
         for (int beat = 0; beat < BEAT_COUNT; beat++)
-            printf("%.2f %s %s\n", story_beats[beat].start_seconds, story_beats[beat].id,
+            printf("%.2f %s %s\n", story_beat_start_seconds(beat), story_beats[beat].id,
                    story_beats[beat].title);
         printf("%.2f end The film ends\n", story_end_seconds);
         return 0;
