@@ -18,6 +18,8 @@ const char cli_usage[] =
     "  --still SECONDS        render the frame at this film time, headless, and exit\n"
     "  --out FILE.png         where --still writes its picture\n"
     "  --timeline             print the story beats: SECONDS BEAT-ID TITLE\n"
+    "  --object NAME          show one object alone in a neutral light (with --still: a PNG)\n"
+    "  --object list          print the object names\n"
     "keys while playing: Esc quits, Space pauses, Left/Right seek 5 s, Down/Up seek 30 s, Home restarts\n";
 
 static bool parse_seconds(const char *text, double limit, double *out)
@@ -68,7 +70,7 @@ cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *op
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         bool takes_value = !strcmp(arg, "--size") || !strcmp(arg, "--start") ||
-                           !strcmp(arg, "--still") || !strcmp(arg, "--out");
+                           !strcmp(arg, "--still") || !strcmp(arg, "--out") || !strcmp(arg, "--object");
         const char *value = 0;
         if (takes_value) {
             if (i + 1 >= argc)
@@ -96,6 +98,10 @@ cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *op
             if (!ends_with(value, ".png"))
                 CLI_FAIL("--out '%s': expected a file name ending in .png", value);
             options->out_path = value;
+        } else if (!strcmp(arg, "--object")) {
+            if (!value[0] || value[0] == '-')
+                CLI_FAIL("--object '%s': expected an object name (--object list shows them)", value);
+            options->object = value;
         } else if (arg[0] == '-') {
             CLI_FAIL("unknown option '%s'", arg);
         } else {
@@ -108,8 +114,15 @@ cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *op
         CLI_FAIL("--out is only used with --still");
     if (still + timeline + help > 1)
         CLI_FAIL("--still, --timeline and --help cannot be combined");
+    bool list = options->object && !strcmp(options->object, "list");
+    if (list && (still || timeline || help))
+        CLI_FAIL("--object list cannot be combined with other actions");
 #undef CLI_FAIL
-    options->action = help ? CLI_HELP : timeline ? CLI_TIMELINE : still ? CLI_STILL : CLI_PLAY;
+    options->action = help       ? CLI_HELP
+                      : timeline ? CLI_TIMELINE
+                      : list     ? CLI_OBJECT_LIST
+                      : still    ? CLI_STILL
+                                 : CLI_PLAY;
     return CLI_OK;
 }
 #endif

@@ -2,7 +2,8 @@
  *
  *     missing-mesh-dev [--windowed] [--size WxH] [--start SECONDS]
  *     missing-mesh-dev --still SECONDS --out FILE.png [--size WxH]
- *     missing-mesh-dev --timeline | --help
+ *     missing-mesh-dev --object NAME [--still SECONDS --out FILE.png]
+ *     missing-mesh-dev --object list | --timeline | --help
  *
  * cli_parse never prints: it returns CLI_ERROR with a one-line message that
  * names the offending argument, and main prints it with the usage.
@@ -22,6 +23,7 @@ typedef enum cli_action {
     CLI_PLAY,
     CLI_STILL,
     CLI_TIMELINE,
+    CLI_OBJECT_LIST,
     CLI_HELP,
 } cli_action;
 
@@ -32,6 +34,7 @@ typedef struct cli_options {
     double start_seconds;
     double still_seconds;
     const char *out_path;
+    const char *object;     /* --object NAME: show one object alone; 0 = the film */
 } cli_options;
 
 typedef enum cli_result {

@@ -12,7 +12,7 @@
 #include "stb_image_write.h"
 #include "sys/headless/offscreen.h"
 
-int still_render(int64_t time_us, int width, int height, const char *png_path)
+int still_render(int64_t time_us, int width, int height, const char *png_path, int object)
 {
     if (!offscreen_open() || !gl_load(offscreen_gl_proc)) {
         player_say("no headless OpenGL 3.3 core context (is Mesa's EGL installed?)");
@@ -30,7 +30,10 @@ int still_render(int64_t time_us, int width, int height, const char *png_path)
         player_say("cannot create an offscreen framebuffer of that size");
     } else {
         film_world_advance(&world, time_us);
-        film_draw(&gpu, &world, time_us, width, height);
+        if (object < 0)
+            film_draw(&gpu, &world, time_us, width, height);
+        else
+            film_draw_object(&gpu, &world, object, time_us, width, height);
         gfx_target_read(&target, pixels);
         gfx_target_free(&target);
         /* Written under a temporary name and renamed, so a failed write

@@ -9,7 +9,8 @@
 
 #include <stdint.h>
 
-/* Returns the process exit status: 0 written, 1 failed (said on stderr). */
-int still_render(int64_t time_us, int width, int height, const char *png_path);
+/* object: -1 for the film, or a film_object_id to show that object alone.
+ * Returns the process exit status: 0 written, 1 failed (said on stderr). */
+int still_render(int64_t time_us, int width, int height, const char *png_path, int object);
 
 #endif

@@ -1,13 +1,18 @@
 /* film.h — the film: what is simulated, what is drawn, at any film time.
  *
  * Two halves, so the simulation can be tested without a GPU:
- *   film_world  plain data stepped at the fixed rate (copyable, comparable);
+ *   film_world  plain data stepped at the fixed rate (copyable, comparable):
+ *               the clock, the calendar, the beat, every object's model
+ *               (placement, on/off) and every simulated object's state;
  *   film_gpu    the GL resources made once at start-up ("precalc").
  *
  *     film_gpu gpu; film_world world;
  *     film_gpu_init(&gpu, show_progress, 0);   // precalc with a progress bar
  *     film_world_advance(&world, t_us);         // steps from 0 on first use
  *     film_draw(&gpu, &world, t_us, width, height);
+ *
+ * The objects themselves (their classes, meshes and showcase views) are in
+ * film/objects.c; this file runs the story over them.
  */
 #ifndef MM_FILM_H
 #define MM_FILM_H
@@ -20,19 +25,16 @@
 #include "core/clock.h"
 #include "gen/texture.h"
 #include "gfx/gfx.h"
+#include "scene/model.h"
 #include "text/text.h"
 
-typedef struct film_world {
-    bool started;
-    sim_clock clock;
-    calendar events;
-    int beat;
-    /* The placeholder subject: the engine's missing-model cube, thrown up
-     * by calendar events and falling back under gravity. */
-    float cube_position[3];
-    float cube_velocity[3];
-    float cube_yaw, cube_spin;
-} film_world;
+/* Every object of the film, in drawing order (opaque first, transparent
+ * last). Each is a model; --object NAME shows one alone. */
+typedef enum film_object_id {
+    FILM_OBJECT_GROUND,
+    FILM_OBJECT_CUBE,
+    FILM_OBJECT_COUNT
+} film_object_id;
 
 /* Every texture the film generates at start-up, described as data: the
  * benchmark builds the same table. */
@@ -45,10 +47,26 @@ extern const texture_desc film_textures[FILM_TEXTURE_COUNT];
 extern const char *const film_texture_names[FILM_TEXTURE_COUNT];
 #endif
 
+/* The placeholder subject: the engine's missing-model cube, thrown up by
+ * calendar events and falling back under gravity. */
+typedef struct film_cube {
+    float velocity_y;
+    float spin;
+} film_cube;
+
+typedef struct film_world {
+    bool started;
+    sim_clock clock;
+    calendar events;
+    int beat;
+    model models[FILM_OBJECT_COUNT];
+    film_cube cube;
+} film_world;
+
 typedef struct film_gpu {
     GLuint overlay_program;
     GLuint empty_vertex_array;
-    gfx_mesh ground, cube;
+    gfx_mesh meshes[FILM_OBJECT_COUNT];
     GLuint textures[FILM_TEXTURE_COUNT];
     text_renderer text;
 } film_gpu;
@@ -72,5 +90,24 @@ void film_draw_progress(const film_gpu *gpu, float fraction, int width, int heig
 /* Film length in microseconds; MM_FILM_END in the environment shortens it
  * (tests of the release play a short film to the end). */
 int64_t film_end_us(void);
+
+/* ---- objects (film/objects.c) */
+
+/* Makes every object's model and resets its state: film time 0. */
+void film_objects_reset(film_world *world);
+/* Builds every object's mesh; progress runs from `from` to `to`. */
+void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, float from, float to);
+/* Draws the objects that are on, through the renderer's current pass. */
+void film_objects_draw(const film_world *world, const scene_view *view);
+
+#if MM_DEV
+/* --object NAME: the index of the object called name, or -1. */
+int film_object_find(const char *name);
+const char *film_object_name(int object);
+/* One object alone, in a neutral grey studio light, the camera circling
+ * its bounding box; steps the object's world to t like the film does. */
+void film_draw_object(const film_gpu *gpu, const film_world *world, int object, int64_t time_us, int width,
+                      int height);
+#endif
 
 #endif

@@ -111,7 +111,12 @@ int player_run(const player_desc *desc)
         film_world_advance(&world, film_us);
         int width, height;
         sys_drawable_size(&width, &height);
-        film_draw(&gpu, &world, film_us, width, height);
+#if MM_DEV
+        if (desc->object >= 0)
+            film_draw_object(&gpu, &world, desc->object, film_us, width, height);
+        else
+#endif
+            film_draw(&gpu, &world, film_us, width, height);
         sys_swap();
     }
     film_gpu_free(&gpu);

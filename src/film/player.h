@@ -11,10 +11,15 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "config.h"
+
 typedef struct player_desc {
     bool windowed;          /* false = fullscreen at the desktop resolution */
     int width, height;      /* window size; 0 = 1280x720 when windowed */
     int64_t start_us;       /* film time to start at */
+#if MM_DEV
+    int object;             /* -1: the film; otherwise show this object alone */
+#endif
 } player_desc;
 
 /* Returns the process exit status: 0 when the film ended or the viewer

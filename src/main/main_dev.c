@@ -18,6 +18,15 @@ int main(int argc, char **argv)
         fprintf(stderr, "missing-mesh-dev: %s\n%s", error, cli_usage);
         return CLI_ERROR;
     }
+    int object = -1;
+    if (options.object && options.action != CLI_OBJECT_LIST) {
+        object = film_object_find(options.object);
+        if (object < 0) {
+            fprintf(stderr, "missing-mesh-dev: --object '%s': no such object (--object list shows them)\n%s",
+                    options.object, cli_usage);
+            return CLI_ERROR;
+        }
+    }
     switch (options.action) {
     case CLI_HELP:
         fputs(cli_usage, stdout);
@@ -28,16 +37,21 @@ int main(int argc, char **argv)
                    story_beats[beat].title);
         printf("%.2f end The film ends\n", story_end_seconds);
         return 0;
+    case CLI_OBJECT_LIST:
+        for (int i = 0; i < FILM_OBJECT_COUNT; i++)
+            puts(film_object_name(i));
+        return 0;
     case CLI_STILL:
         return still_render(llround(options.still_seconds * 1e6),
                             options.width ? options.width : CLI_DEFAULT_STILL_WIDTH,
-                            options.height ? options.height : CLI_DEFAULT_STILL_HEIGHT, options.out_path);
+                            options.height ? options.height : CLI_DEFAULT_STILL_HEIGHT, options.out_path, object);
     case CLI_PLAY:
         break;
     }
     player_desc desc = {.windowed = options.windowed || options.width > 0,
                         .width = options.width,
                         .height = options.height,
-                        .start_us = llround(options.start_seconds * 1e6)};
+                        .start_us = llround(options.start_seconds * 1e6),
+                        .object = object};
     return player_run(&desc);
 }

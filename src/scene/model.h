@@ -44,6 +44,7 @@ typedef struct scene_view {
     float fog_density;      /* per metre */
     float time_seconds;     /* film time, for animated textures */
     const void *world;      /* the simulated state (the owner's world struct) */
+    const void *assets;     /* the owner's GPU resources (meshes, textures) */
 } scene_view;
 
 typedef struct model model;

@@ -1,0 +1,217 @@
+/* objects.c — every object of the film as a model: how it is built at
+ * precalc, how it steps, how it draws, and how it looks on its own.
+ *
+ * Objects reach the GPU only through the renderer (render_mesh,
+ * render_points), so each draw function serves the shadow and the colour
+ * pass alike.
+ */
+#include "film/film.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/render.h"
+#include "story/story.h"
+
+/* Placeholder ground, with units. */
+#define GROUND_CELLS 96
+#define GROUND_SIZE_M 240.0f
+#define ROCK_TEXTURE_PER_M (1.0f / 24.0f)  /* the 3-D texture repeats every 24 m */
+
+/* The missing-model cube. */
+#define CUBE_HALF_SIZE_M 1.0f
+#define CUBE_CHECKER_CELLS 4
+#define GRAVITY_M_S2 9.81f
+#define CUBE_RESTITUTION 0.55f
+#define CUBE_SPIN_DAMPING_PER_S 0.6f
+
+static const film_gpu *assets_of(const scene_view *view)
+{
+    return view->assets;
+}
+
+static const film_world *world_of(const scene_view *view)
+{
+    return view->world;
+}
+
+/* ------------------------------------------------------------ ground */
+
+static float ground_height(float x, float z)
+{
+    /* Gentle hills from a few sines: a stand-in until the terrain
+     * generator lands; the cube's spot (the origin) stays flat. */
+    float d = sqrtf(x * x + z * z);
+    float hills = 2.5f * sinf(x * 0.045f) * cosf(z * 0.038f) + 1.2f * sinf((x + z) * 0.09f);
+    return hills * (1.0f - expf(-d * d / 400.0f));
+}
+
+static void build_ground(geometry *g)
+{
+    enum { SIDE = GROUND_CELLS + 1 };
+    const float e = 0.5f;
+    for (int j = 0; j < SIDE; j++)
+        for (int i = 0; i < SIDE; i++) {
+            float x = (i / (float)GROUND_CELLS - 0.5f) * GROUND_SIZE_M;
+            float z = (j / (float)GROUND_CELLS - 0.5f) * GROUND_SIZE_M;
+            vec3 normal = vec3_normalize(vec3_make(ground_height(x - e, z) - ground_height(x + e, z), 2 * e,
+                                                   ground_height(x, z - e) - ground_height(x, z + e)));
+            const float snow[4] = {0.92f, 0.95f, 1.0f, 1};
+            geometry_vertex(g, vec3_make(x, ground_height(x, z), z), normal, snow);
+        }
+    for (int j = 0; j < GROUND_CELLS; j++)
+        for (int i = 0; i < GROUND_CELLS; i++) {
+            uint32_t a = (uint32_t)(j * SIDE + i), b = a + 1, c = a + SIDE, d = c + 1;
+            geometry_triangle(g, a, c, b);
+            geometry_triangle(g, b, c, d);
+        }
+}
+
+static void ground_draw(const model *m, const scene_view *view)
+{
+    const film_gpu *gpu = assets_of(view);
+    const render_material material = {
+        .tint = {1, 1, 1, 1},
+        .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],
+        .detail_per_m = ROCK_TEXTURE_PER_M,
+        .detail_amount = 1,
+        .detail_steep_only = true,
+    };
+    mat4 placement = model_matrix(m);
+    render_mesh(&gpu->meshes[FILM_OBJECT_GROUND], &placement, &material);
+}
+
+static const model_class ground_class = {"ground", 0, 0, ground_draw, 0};
+
+/* ------------------------------------------------------------ cube */
+
+/* The "missing model" look every game engine has: a magenta and black
+ * checkered cube. */
+static void build_cube(geometry *g)
+{
+    const int cells = CUBE_CHECKER_CELLS;
+    for (int face = 0; face < 6; face++) {
+        int axis = face >> 1;
+        float sign = face & 1 ? -1.0f : 1.0f;
+        float n[3] = {0, 0, 0};
+        n[axis] = sign;
+        int u_axis = (axis + 1) % 3, v_axis = (axis + 2) % 3;
+        for (int cv = 0; cv < cells; cv++)
+            for (int cu = 0; cu < cells; cu++) {
+                float magenta = (cu + cv + face) & 1 ? 1.0f : 0.04f;
+                const float color[4] = {magenta, 0.04f, magenta, 1};
+                uint32_t corner[4];
+                for (int k = 0; k < 4; k++) {
+                    float p[3];
+                    p[axis] = sign * CUBE_HALF_SIZE_M;
+                    p[u_axis] = ((cu + (k & 1)) / (float)cells * 2 - 1) * CUBE_HALF_SIZE_M;
+                    p[v_axis] = ((cv + (k >> 1)) / (float)cells * 2 - 1) * CUBE_HALF_SIZE_M;
+                    corner[k] = geometry_vertex(g, vec3_make(p[0], p[1], p[2]), vec3_make(n[0], n[1], n[2]), color);
+                }
+                /* (u, v) runs counter-clockwise seen from outside on the
+                 * positive faces; the negative faces wind the other way. */
+                if (sign > 0) {
+                    geometry_triangle(g, corner[0], corner[1], corner[3]);
+                    geometry_triangle(g, corner[0], corner[3], corner[2]);
+                } else {
+                    geometry_triangle(g, corner[0], corner[3], corner[1]);
+                    geometry_triangle(g, corner[0], corner[2], corner[3]);
+                }
+            }
+    }
+}
+
+static void cube_reset(model *m, void *context)
+{
+    film_world *world = context;
+    world->cube = (film_cube){0};
+    model_place(m, vec3_make(0, CUBE_HALF_SIZE_M, 0));
+}
+
+static void cube_step(model *m, float dt, void *context)
+{
+    film_cube *cube = &((film_world *)context)->cube;
+    cube->velocity_y -= GRAVITY_M_S2 * dt;
+    m->position.y += cube->velocity_y * dt;
+    if (m->position.y < CUBE_HALF_SIZE_M) {
+        m->position.y = CUBE_HALF_SIZE_M;
+        cube->velocity_y = -cube->velocity_y * CUBE_RESTITUTION;
+    }
+    m->yaw += cube->spin * dt;
+    m->pitch = m->yaw * 0.3f;
+    cube->spin -= cube->spin * CUBE_SPIN_DAMPING_PER_S * dt;
+}
+
+static void cube_draw(const model *m, const scene_view *view)
+{
+    const story_beat *beat = &story_beats[world_of(view)->beat];
+    const render_material material = {
+        .tint = {beat->object_tint[0], beat->object_tint[1], beat->object_tint[2], 1},
+    };
+    mat4 placement = model_matrix(m);
+    render_mesh(&assets_of(view)->meshes[FILM_OBJECT_CUBE], &placement, &material);
+}
+
+static const model_class cube_class = {"missing-mesh-cube", cube_reset, cube_step, cube_draw, 0};
+
+/* ------------------------------------------------------------ the table */
+
+typedef struct film_object_desc {
+    const model_class *kind;
+    void (*build)(geometry *g);
+    model_bounds bounds;
+} film_object_desc;
+
+static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
+    [FILM_OBJECT_GROUND] = {&ground_class, build_ground,
+                            {{-GROUND_SIZE_M / 2, -5, -GROUND_SIZE_M / 2}, {GROUND_SIZE_M / 2, 5, GROUND_SIZE_M / 2}}},
+    [FILM_OBJECT_CUBE] = {&cube_class, build_cube,
+                          {{-CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M},
+                           {CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M}}},
+};
+
+void film_objects_reset(film_world *world)
+{
+    for (int i = 0; i < FILM_OBJECT_COUNT; i++)
+        world->models[i] = model_make(film_objects[i].kind, 0, film_objects[i].bounds);
+    models_reset(world->models, FILM_OBJECT_COUNT, world);
+}
+
+void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, float from, float to)
+{
+    for (int i = 0; i < FILM_OBJECT_COUNT; i++) {
+        /* A dry run counts the geometry; the second run fills it. */
+        geometry count = geometry_make(0, 0, 0, 0);
+        film_objects[i].build(&count);
+        gfx_vertex *vertices = malloc(sizeof *vertices * (size_t)count.vertex_count);
+        uint32_t *indices = malloc(sizeof *indices * (size_t)count.index_count);
+        geometry g = geometry_make(vertices, count.vertex_count, indices, count.index_count);
+        film_objects[i].build(&g);
+        gpu->meshes[i] = gfx_mesh_from_geometry(&g);
+        free(vertices);
+        free(indices);
+        if (progress)
+            progress(from + (to - from) * (float)(i + 1) / FILM_OBJECT_COUNT, user);
+    }
+}
+
+void film_objects_draw(const film_world *world, const scene_view *view)
+{
+    models_draw(world->models, FILM_OBJECT_COUNT, view);
+}
+
+#if MM_DEV
+int film_object_find(const char *name)
+{
+    for (int i = 0; i < FILM_OBJECT_COUNT; i++)
+        if (strcmp(film_objects[i].kind->name, name) == 0)
+            return i;
+    return -1;
+}
+
+const char *film_object_name(int object)
+{
+    return film_objects[object].kind->name;
+}
+#endif
