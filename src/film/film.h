@@ -69,6 +69,9 @@ typedef struct film_gpu {
     gfx_mesh meshes[FILM_OBJECT_COUNT];
     GLuint textures[FILM_TEXTURE_COUNT];
     text_renderer text;
+#if MM_DEV
+    double build_seconds[FILM_OBJECT_COUNT];    /* precalc time per object */
+#endif
 } film_gpu;
 
 /* Called between precalc stages with the fraction done (0..1]. */

@@ -10,6 +10,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#if MM_DEV
+#include <time.h>
+#endif
 
 #include "render/render.h"
 #include "story/story.h"
@@ -181,6 +184,10 @@ void film_objects_reset(film_world *world)
 void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, float from, float to)
 {
     for (int i = 0; i < FILM_OBJECT_COUNT; i++) {
+#if MM_DEV
+        struct timespec start, end;
+        clock_gettime(CLOCK_MONOTONIC, &start);
+#endif
         /* A dry run counts the geometry; the second run fills it. */
         geometry count = geometry_make(0, 0, 0, 0);
         film_objects[i].build(&count);
@@ -191,6 +198,10 @@ void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, fl
         gpu->meshes[i] = gfx_mesh_from_geometry(&g);
         free(vertices);
         free(indices);
+#if MM_DEV
+        clock_gettime(CLOCK_MONOTONIC, &end);
+        gpu->build_seconds[i] = (double)(end.tv_sec - start.tv_sec) + (end.tv_nsec - start.tv_nsec) * 1e-9;
+#endif
         if (progress)
             progress(from + (to - from) * (float)(i + 1) / FILM_OBJECT_COUNT, user);
     }

@@ -9,6 +9,8 @@
 #ifndef MM_STORY_H
 #define MM_STORY_H
 
+#include "config.h"
+
 /* Musical time: 100 beats a minute in 4/4, so a bar is 2.4 s. */
 #define STORY_BPM 100
 #define STORY_BEATS_PER_BAR 4
@@ -32,10 +34,19 @@ typedef enum story_beat_id {
     BEAT_COUNT
 } story_beat_id;
 
+/* Names are for the dev build's tools only; the release leaves them out. */
+#if MM_DEV
+#define STORY_LABELS(id, title) id, title,
+#else
+#define STORY_LABELS(id, title)
+#endif
+
 typedef struct story_beat {
     int start_bar;
+#if MM_DEV
     const char *id;     /* stable name for tools and tests: "journey" */
     const char *title;  /* one line for --timeline */
+#endif
     /* Placeholder-scene look until each beat has its own scene. */
     float sky_zenith[3], sky_horizon[3];
     float object_tint[3];
