@@ -35,6 +35,15 @@ static void malformed_arguments_exit_2_with_a_message(void **state)
         {"--frobnicate", "--frobnicate"},
         {"stray", "stray"},
         {"--timeline --help", "combined"},
+        {"--capture film.avi", "film.avi"},
+        {"--capture f.mp4 --fps 0", "0"},
+        {"--capture f.mp4 --fps 30.5", "30.5"},
+        {"--from 3", "--capture"},
+        {"--capture f.mp4 --from 20 --to 10", "--to"},
+        {"--contact-sheet sheet.jpg", "sheet.jpg"},
+        {"--object", "--object"},
+        {"--object no-such-thing", "no-such-thing"},
+        {"--object list --timeline", "combined"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         run_dev(cases[i].arguments);
@@ -60,6 +69,26 @@ static void help_prints_usage_and_succeeds(void **state)
     assert_non_null(strstr(run.out, "usage:"));
     assert_non_null(strstr(run.out, "--still"));
     assert_int_equal(run.err[0], 0);
+}
+
+static void object_list_names_objects_that_render(void **state)
+{
+    run_dev("--object list");
+    assert_int_equal(run.status, 0);
+    assert_true(test_count_lines(run.out) >= 2);
+    /* Every listed name is accepted back by --object. */
+    static char names[TEST_OUTPUT_BYTES];
+    strcpy(names, run.out);
+    for (char *name = strtok(names, "\n"); name; name = strtok(0, "\n")) {
+        static char arguments[512];
+        snprintf(arguments, sizeof arguments, "--object %s --still 1 --size 64x36 --out /tmp/mm-object-%d.png", name,
+                 (int)getpid());
+        run_dev(arguments);
+        assert_int_equal(run.status, 0);
+    }
+    static char path[128];
+    snprintf(path, sizeof path, "/tmp/mm-object-%d.png", (int)getpid());
+    remove(path);
 }
 
 static void timeline_lists_beats_with_increasing_times(void **state)
@@ -92,6 +121,7 @@ int main(void)
         cmocka_unit_test(malformed_arguments_exit_2_with_a_message),
         cmocka_unit_test(help_prints_usage_and_succeeds),
         cmocka_unit_test(timeline_lists_beats_with_increasing_times),
+        cmocka_unit_test(object_list_names_objects_that_render),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }

@@ -4,8 +4,9 @@
 # prints the exact command and fails.
 set -eu
 # Building and playing: compiler, SDL2, GL/EGL headers, Mesa (llvmpipe where
-# there is no GPU), xz for the packer, stb for PNG writing in the dev build.
-PLAY_PACKAGES="gcc make pkgconf libc6-dev libsdl2-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri xz-utils libstb-dev"
+# there is no GPU), xz for the packer, stb for PNG writing in the dev build,
+# ffmpeg to film the intro where there is no display.
+PLAY_PACKAGES="gcc make pkgconf libc6-dev libsdl2-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri xz-utils libstb-dev ffmpeg"
 # Testing adds the unit-test library, a virtual X server for the release's
 # window, the GLSL reference validator, dash, GIMP's gradients and unshare.
 TEST_PACKAGES="$PLAY_PACKAGES libcmocka-dev xvfb xauth glslang-tools dash gimp-data util-linux"

@@ -13,13 +13,18 @@ const char cli_usage[] =
     "usage: missing-mesh-dev [options]\n"
     "  --help                 show this help and exit\n"
     "  --windowed             play in a window instead of fullscreen\n"
-    "  --size WxH             window size, or the size of a still (default 1280x720)\n"
+    "  --size WxH             window, still or capture size (default 1280x720; capture 1920x1080)\n"
     "  --start SECONDS        start playing at this film time\n"
     "  --still SECONDS        render the frame at this film time, headless, and exit\n"
     "  --out FILE.png         where --still writes its picture\n"
     "  --timeline             print the story beats: SECONDS BEAT-ID TITLE\n"
     "  --object NAME          show one object alone in a neutral light (with --still: a PNG)\n"
     "  --object list          print the object names\n"
+    "  --capture FILE.mp4     render the film to video with its sound, headless (.mkv: lossless)\n"
+    "  --fps N                frames per second of a capture (default 60)\n"
+    "  --from SECONDS         where a capture starts (default 0)\n"
+    "  --to SECONDS           where a capture ends (default the end of the film)\n"
+    "  --contact-sheet FILE.png  one labelled still per beat, tiled\n"
     "keys while playing: Esc quits, Space pauses, Left/Right seek 5 s, Down/Up seek 30 s, Home restarts\n";
 
 static bool parse_seconds(const char *text, double limit, double *out)
@@ -61,18 +66,39 @@ static bool ends_with(const char *text, const char *suffix)
     return n > k && strcmp(text + n - k, suffix) == 0;
 }
 
+static bool parse_fps(const char *text, int *out)
+{
+    char *end = 0;
+    errno = 0;
+    long value = strtol(text, &end, 10);
+    if (errno || end == text || *end || value < CLI_MIN_FPS || value > CLI_MAX_FPS)
+        return false;
+    *out = (int)value;
+    return true;
+}
+
+/* Options that take the next argument as their value. */
+static bool takes_value(const char *arg)
+{
+    static const char *const with_value[] = {"--size", "--start", "--still", "--out", "--object", "--capture",
+                                             "--fps", "--from", "--to", "--contact-sheet"};
+    for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
+        if (!strcmp(arg, with_value[i]))
+            return true;
+    return false;
+}
+
 cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *options, char *error,
                      size_t error_size)
 {
     memset(options, 0, sizeof *options);
-    bool still = false, timeline = false, help = false;
+    options->to_seconds = film_seconds;
+    bool still = false, timeline = false, help = false, span = false;
 #define CLI_FAIL(...) return (snprintf(error, error_size, __VA_ARGS__), CLI_ERROR)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
-        bool takes_value = !strcmp(arg, "--size") || !strcmp(arg, "--start") ||
-                           !strcmp(arg, "--still") || !strcmp(arg, "--out") || !strcmp(arg, "--object");
         const char *value = 0;
-        if (takes_value) {
+        if (takes_value(arg)) {
             if (i + 1 >= argc)
                 CLI_FAIL("%s needs a value", arg);
             value = argv[++i];
@@ -102,26 +128,53 @@ cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *op
             if (!value[0] || value[0] == '-')
                 CLI_FAIL("--object '%s': expected an object name (--object list shows them)", value);
             options->object = value;
+        } else if (!strcmp(arg, "--capture")) {
+            if (!ends_with(value, ".mp4") && !ends_with(value, ".mkv"))
+                CLI_FAIL("--capture '%s': expected a file name ending in .mp4 (H.264) or .mkv (lossless)", value);
+            options->capture_path = value;
+        } else if (!strcmp(arg, "--contact-sheet")) {
+            if (!ends_with(value, ".png"))
+                CLI_FAIL("--contact-sheet '%s': expected a file name ending in .png", value);
+            options->contact_sheet_path = value;
+        } else if (!strcmp(arg, "--fps")) {
+            if (!parse_fps(value, &options->fps))
+                CLI_FAIL("--fps '%s': expected whole frames per second from %d to %d", value, CLI_MIN_FPS,
+                         CLI_MAX_FPS);
+        } else if (!strcmp(arg, "--from")) {
+            if (!parse_seconds(value, film_seconds, &options->from_seconds))
+                CLI_FAIL("--from '%s': expected seconds from 0 to %g", value, film_seconds);
+            span = true;
+        } else if (!strcmp(arg, "--to")) {
+            if (!parse_seconds(value, film_seconds, &options->to_seconds))
+                CLI_FAIL("--to '%s': expected seconds from 0 to %g", value, film_seconds);
+            span = true;
         } else if (arg[0] == '-') {
             CLI_FAIL("unknown option '%s'", arg);
         } else {
             CLI_FAIL("unexpected argument '%s'", arg);
         }
     }
+    bool capture = options->capture_path, sheet = options->contact_sheet_path;
+    bool list = options->object && !strcmp(options->object, "list");
     if (still && !options->out_path)
         CLI_FAIL("--still needs --out FILE.png");
     if (!still && options->out_path)
         CLI_FAIL("--out is only used with --still");
-    if (still + timeline + help > 1)
-        CLI_FAIL("--still, --timeline and --help cannot be combined");
-    bool list = options->object && !strcmp(options->object, "list");
-    if (list && (still || timeline || help))
-        CLI_FAIL("--object list cannot be combined with other actions");
+    if (still + timeline + help + capture + sheet + list > 1)
+        CLI_FAIL("--still, --capture, --contact-sheet, --timeline, --object list and --help cannot be combined");
+    if ((span || options->fps) && !capture)
+        CLI_FAIL("--from, --to and --fps are only used with --capture");
+    if (capture && options->to_seconds <= options->from_seconds)
+        CLI_FAIL("--to %g must come after --from %g", options->to_seconds, options->from_seconds);
+    if (options->object && (capture || sheet) && !list)
+        CLI_FAIL("--object shows one object live or as a --still, not in a capture");
 #undef CLI_FAIL
     options->action = help       ? CLI_HELP
                       : timeline ? CLI_TIMELINE
                       : list     ? CLI_OBJECT_LIST
                       : still    ? CLI_STILL
+                      : capture  ? CLI_CAPTURE
+                      : sheet    ? CLI_CONTACT_SHEET
                                  : CLI_PLAY;
     return CLI_OK;
 }

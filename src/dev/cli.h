@@ -3,6 +3,8 @@
  *     missing-mesh-dev [--windowed] [--size WxH] [--start SECONDS]
  *     missing-mesh-dev --still SECONDS --out FILE.png [--size WxH]
  *     missing-mesh-dev --object NAME [--still SECONDS --out FILE.png]
+ *     missing-mesh-dev --capture FILE.mp4 [--size WxH] [--fps N] [--from S] [--to S]
+ *     missing-mesh-dev --contact-sheet FILE.png
  *     missing-mesh-dev --object list | --timeline | --help
  *
  * cli_parse never prints: it returns CLI_ERROR with a one-line message that
@@ -18,12 +20,19 @@
 #define CLI_MIN_SIDE 16
 #define CLI_DEFAULT_STILL_WIDTH 1280
 #define CLI_DEFAULT_STILL_HEIGHT 720
+#define CLI_DEFAULT_CAPTURE_WIDTH 1920
+#define CLI_DEFAULT_CAPTURE_HEIGHT 1080
+#define CLI_DEFAULT_FPS 60
+#define CLI_MIN_FPS 1
+#define CLI_MAX_FPS 240
 
 typedef enum cli_action {
     CLI_PLAY,
     CLI_STILL,
     CLI_TIMELINE,
     CLI_OBJECT_LIST,
+    CLI_CAPTURE,
+    CLI_CONTACT_SHEET,
     CLI_HELP,
 } cli_action;
 
@@ -35,6 +44,10 @@ typedef struct cli_options {
     double still_seconds;
     const char *out_path;
     const char *object;     /* --object NAME: show one object alone; 0 = the film */
+    const char *capture_path;
+    const char *contact_sheet_path;
+    int fps;                /* 0 = not given */
+    double from_seconds, to_seconds;    /* capture span; to defaults to the end */
 } cli_options;
 
 typedef enum cli_result {

@@ -191,6 +191,10 @@ void gfx_target_read(const gfx_target *target, uint8_t *rgba)
     for (int y = 0; y < target->height; y++)
         glReadPixels(0, target->height - 1 - y, target->width, 1, GL_RGBA, GL_UNSIGNED_BYTE,
                      rgba + (size_t)y * row_bytes);
+    /* Blending leaves partial alpha in the framebuffer where text and
+     * particles were drawn; a frame of the film is opaque everywhere. */
+    for (size_t i = 3; i < row_bytes * (size_t)target->height; i += 4)
+        rgba[i] = 255;
 }
 
 void gfx_target_free(gfx_target *target)

@@ -59,7 +59,8 @@ typedef struct gfx_target {
     int width, height;
 } gfx_target;
 bool gfx_target_create(gfx_target *target, int width, int height);
-/* Reads the target as top-down RGBA rows (width * height * 4 bytes). */
+/* Reads the target as top-down RGBA rows (width * height * 4 bytes),
+ * alpha 255 everywhere: a film frame is opaque. */
 void gfx_target_read(const gfx_target *target, uint8_t *rgba);
 void gfx_target_free(gfx_target *target);
 

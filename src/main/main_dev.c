@@ -3,7 +3,9 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "dev/capture.h"
 #include "dev/cli.h"
+#include "dev/contact_sheet.h"
 #include "dev/still.h"
 #include "film/film.h"
 #include "film/player.h"
@@ -45,6 +47,17 @@ int main(int argc, char **argv)
         return still_render(llround(options.still_seconds * 1e6),
                             options.width ? options.width : CLI_DEFAULT_STILL_WIDTH,
                             options.height ? options.height : CLI_DEFAULT_STILL_HEIGHT, options.out_path, object);
+    case CLI_CAPTURE: {
+        capture_desc capture = {.path = options.capture_path,
+                                .width = options.width ? options.width : CLI_DEFAULT_CAPTURE_WIDTH,
+                                .height = options.height ? options.height : CLI_DEFAULT_CAPTURE_HEIGHT,
+                                .fps = options.fps ? options.fps : CLI_DEFAULT_FPS,
+                                .from_us = llround(options.from_seconds * 1e6),
+                                .to_us = llround(options.to_seconds * 1e6)};
+        return capture_run(&capture);
+    }
+    case CLI_CONTACT_SHEET:
+        return contact_sheet_render(options.contact_sheet_path);
     case CLI_PLAY:
         break;
     }

@@ -1,0 +1,112 @@
+#include "config.h"
+
+#if MM_DEV
+#include "dev/contact_sheet.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "film/film.h"
+#include "film/player.h"
+#include "stb_image_write.h"
+#include "story/story.h"
+#include "sys/headless/offscreen.h"
+
+#define CONTACT_SHEET_MAX_TILES 64
+#define CONTACT_SHEET_BACKGROUND 24
+
+typedef struct sheet_tile {
+    float seconds;
+    int beat;
+} sheet_tile;
+
+/* Evenly inside each beat: one tile at the middle of a short beat, or the
+ * middles of equal parts of a long one. */
+static int plan_tiles(sheet_tile *tiles)
+{
+    int count = 0;
+    for (int beat = 0; beat < BEAT_COUNT; beat++) {
+        float start = story_beat_start_seconds(beat);
+        float end = beat + 1 < BEAT_COUNT ? story_beat_start_seconds(beat + 1) : story_end_seconds;
+        int parts = (int)ceilf((end - start) / CONTACT_SHEET_SECONDS_PER_TILE);
+        parts = parts < 1 ? 1 : parts;
+        for (int part = 0; part < parts && count < CONTACT_SHEET_MAX_TILES; part++)
+            tiles[count++] = (sheet_tile){start + (end - start) * (part + 0.5f) / parts, beat};
+    }
+    return count;
+}
+
+static void draw_label(const film_gpu *gpu, const sheet_tile *tile)
+{
+    char label[64];
+    int n = snprintf(label, sizeof label, "%.1f S  ", tile->seconds);
+    for (const char *id = story_beats[tile->beat].id; *id && n < (int)sizeof label - 1; id++)
+        label[n++] = (char)toupper((unsigned char)*id);
+    label[n] = 0;
+    const float shadow[4] = {0, 0, 0, 0.85f}, ink[4] = {1, 1, 0.75f, 1};
+    const float scale = 2, x = 8, y = 6;
+    glViewport(0, 0, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
+    text_draw(&gpu->text, label, x + 1, y + 1, scale, FONT_ALIGN_LEFT, shadow, CONTACT_SHEET_TILE_WIDTH,
+              CONTACT_SHEET_TILE_HEIGHT);
+    text_draw(&gpu->text, label, x, y, scale, FONT_ALIGN_LEFT, ink, CONTACT_SHEET_TILE_WIDTH,
+              CONTACT_SHEET_TILE_HEIGHT);
+}
+
+int contact_sheet_render(const char *png_path)
+{
+    static sheet_tile tiles[CONTACT_SHEET_MAX_TILES];
+    int count = plan_tiles(tiles);
+    int rows = (count + CONTACT_SHEET_COLUMNS - 1) / CONTACT_SHEET_COLUMNS;
+    int width = CONTACT_SHEET_COLUMNS * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
+    int height = rows * (CONTACT_SHEET_TILE_HEIGHT + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
+    if (!offscreen_open() || !gl_load(offscreen_gl_proc)) {
+        player_say("no headless OpenGL 3.3 core context (is Mesa's EGL installed?)");
+        offscreen_close();
+        return 1;
+    }
+    static film_gpu gpu;
+    static film_world world;
+    gfx_target target;
+    uint8_t *sheet = malloc((size_t)width * height * 4);
+    uint8_t *tile_pixels = malloc((size_t)CONTACT_SHEET_TILE_WIDTH * CONTACT_SHEET_TILE_HEIGHT * 4);
+    int status = 1;
+    if (!sheet || !tile_pixels || !film_gpu_init(&gpu, 0, 0) ||
+        !gfx_target_create(&target, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT)) {
+        player_say("cannot prepare the contact sheet's renderer");
+    } else {
+        memset(sheet, CONTACT_SHEET_BACKGROUND, (size_t)width * height * 4);
+        for (size_t i = 3; i < (size_t)width * height * 4; i += 4)
+            sheet[i] = 255;
+        for (int i = 0; i < count; i++) {
+            int64_t t_us = llround(tiles[i].seconds * 1e6);
+            film_world_advance(&world, t_us);
+            film_draw(&gpu, &world, t_us, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
+            draw_label(&gpu, &tiles[i]);
+            gfx_target_read(&target, tile_pixels);
+            glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+            int x0 = CONTACT_SHEET_MARGIN + (i % CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
+            int y0 = CONTACT_SHEET_MARGIN + (i / CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_HEIGHT + CONTACT_SHEET_MARGIN);
+            for (int y = 0; y < CONTACT_SHEET_TILE_HEIGHT; y++)
+                memcpy(sheet + ((size_t)(y0 + y) * width + x0) * 4,
+                       tile_pixels + (size_t)y * CONTACT_SHEET_TILE_WIDTH * 4, CONTACT_SHEET_TILE_WIDTH * 4);
+        }
+        gfx_target_free(&target);
+        char temporary[4096];
+        snprintf(temporary, sizeof temporary, "%s.part", png_path);
+        if (stbi_write_png(temporary, width, height, 4, sheet, width * 4) && !rename(temporary, png_path)) {
+            status = 0;
+        } else {
+            remove(temporary);
+            fprintf(stderr, "missing-mesh: cannot write %s\n", png_path);
+        }
+    }
+    free(sheet);
+    free(tile_pixels);
+    film_gpu_free(&gpu);
+    offscreen_close();
+    return status;
+}
+#endif

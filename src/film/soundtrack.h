@@ -1,0 +1,31 @@
+/* soundtrack.h — the film's sound, rendered on demand from any position.
+ *
+ * The one seam between the picture and the synthesizer: the player's audio
+ * callback, --wav and --capture all pull samples through it, so they all
+ * hear exactly the same song at the same film time.
+ *
+ *     static soundtrack track;
+ *     soundtrack_seek(&track, film_frame);      // exact, from any position
+ *     soundtrack_render(&track, stereo, 1024);   // interleaved L R floats
+ */
+#ifndef MM_FILM_SOUNDTRACK_H
+#define MM_FILM_SOUNDTRACK_H
+
+#include <stdint.h>
+
+#define SOUNDTRACK_SAMPLE_RATE 44100
+
+typedef struct soundtrack {
+    int64_t frame;          /* the next sample frame to render */
+} soundtrack;
+
+void soundtrack_seek(soundtrack *track, int64_t frame);
+void soundtrack_render(soundtrack *track, float *stereo, int frames);
+
+/* Sample frame of a film time, rounded down. */
+static inline int64_t soundtrack_frame_at(int64_t film_us)
+{
+    return film_us * SOUNDTRACK_SAMPLE_RATE / 1000000;
+}
+
+#endif
