@@ -131,6 +131,7 @@ bool film_gpu_init(film_gpu *gpu, film_progress_fn progress, void *user)
         progress(0.05f, user);
     if (!render_init() || !text_init(&gpu->text))
         return false;
+    render_set_glyph_atlas(gpu->text.atlas);
     if (progress)
         progress(0.2f, user);
     for (int i = 0; i < FILM_TEXTURE_COUNT; i++) {

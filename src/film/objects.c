@@ -154,6 +154,13 @@ static void cube_draw(const model *m, const scene_view *view)
     };
     mat4 placement = model_matrix(m);
     render_mesh(&assets_of(view)->meshes[FILM_OBJECT_CUBE], &placement, &material);
+    /* The engine's label floats above the placeholder, turned to face
+     * the camera like an editor's gizmo. */
+    vec3 above = vec3_add(m->position, vec3_make(0, CUBE_HALF_SIZE_M * 2.2f, 0));
+    float yaw = atan2f(view->camera.x - above.x, view->camera.z - above.z);
+    mat4 label = mat4_placement(above, yaw, 0, 1);
+    const float white[4] = {1, 1, 1, 1};
+    render_text("CHALET: MISSING MESH", &label, 0.35f, white);
 }
 
 static const model_class cube_class = {"missing-mesh-cube", cube_reset, cube_step, cube_draw, 0};

@@ -3,11 +3,15 @@
 #include <string.h>
 
 #include "shaders.h"
+#include "text/font.h"
 
 #define RENDER_SHADOW_DEPTH_M 600.0f   /* sun-space depth range of the map */
 #define RENDER_NEAR_M 0.1f
 #define RENDER_FAR_M 2000.0f
 #define RENDER_MAX_POINTS 8192
+
+/* One glyph quad: two triangles of position + atlas uv. */
+#define RENDER_FLOATS_PER_GLYPH (6 * 5)
 
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
@@ -16,7 +20,8 @@ typedef struct render_lit_uniforms {
 } render_lit_uniforms;
 
 static struct {
-    GLuint lit_program, depth_program, sky_program, points_program;
+    GLuint lit_program, depth_program, sky_program, points_program, glyph_program;
+    GLuint glyph_vertex_array, glyph_buffer, glyph_atlas;
     render_lit_uniforms lit;
     GLint depth_view_projection, depth_model;
     GLuint shadow_framebuffer, shadow_texture;
@@ -61,7 +66,9 @@ bool render_init(void)
     render.depth_program = gfx_program(shader_depth_vs, shader_depth_fs);
     render.sky_program = gfx_program(shader_sky_vs, shader_sky_fs);
     render.points_program = gfx_program(shader_points_vs, shader_points_fs);
-    if (!render.lit_program || !render.depth_program || !render.sky_program || !render.points_program)
+    render.glyph_program = gfx_program(shader_glyph_vs, shader_glyph_fs);
+    if (!render.lit_program || !render.depth_program || !render.sky_program || !render.points_program ||
+        !render.glyph_program)
         return false;
     render_lit_locations();
     render.depth_view_projection = glGetUniformLocation(render.depth_program, "u_view_projection");
@@ -100,6 +107,14 @@ bool render_init(void)
     glBindBuffer(GL_ARRAY_BUFFER, render.points_buffer);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float), 0);
+    glGenVertexArrays(1, &render.glyph_vertex_array);
+    glBindVertexArray(render.glyph_vertex_array);
+    glGenBuffers(1, &render.glyph_buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, render.glyph_buffer);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), 0);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), (void *)(3 * sizeof(float)));
     glBindVertexArray(0);
     return complete;
 }
@@ -110,6 +125,9 @@ void render_free(void)
     glDeleteProgram(render.depth_program);
     glDeleteProgram(render.sky_program);
     glDeleteProgram(render.points_program);
+    glDeleteProgram(render.glyph_program);
+    glDeleteBuffers(1, &render.glyph_buffer);
+    glDeleteVertexArrays(1, &render.glyph_vertex_array);
     glDeleteFramebuffers(1, &render.shadow_framebuffer);
     glDeleteTextures(1, &render.shadow_texture);
     glDeleteTextures(1, &render.white_texture_2d);
@@ -316,4 +334,83 @@ void render_points(const float *points_xyzw, int count, const float rgba[4])
     glDisable(GL_BLEND);
     /* Back to the mesh program for whatever is drawn next. */
     glUseProgram(render.lit_program);
+}
+
+void render_set_glyph_atlas(GLuint atlas)
+{
+    render.glyph_atlas = atlas;
+}
+
+/* Writes the quad of one glyph: its ink cell (FONT_INK_W x FONT_CELL_H font
+ * pixels) around `centre`, spanned by the unit vectors right and up. */
+static float *glyph_quad(float *v, vec3 centre, vec3 right, vec3 up, float pixel_m, int glyph)
+{
+    float half_w = FONT_INK_W * pixel_m * 0.5f, half_h = FONT_CELL_H * pixel_m * 0.5f;
+    float u0 = (float)(glyph * FONT_CELL_W) / FONT_ATLAS_W, u1 = u0 + (float)FONT_INK_W / FONT_ATLAS_W;
+    const float corners[6][4] = {{-1, -1, u0, 1}, {1, -1, u1, 1}, {1, 1, u1, 0},
+                                 {-1, -1, u0, 1}, {1, 1, u1, 0},  {-1, 1, u0, 0}};
+    for (int c = 0; c < 6; c++) {
+        vec3 p = vec3_add(centre, vec3_add(vec3_scale(right, corners[c][0] * half_w),
+                                           vec3_scale(up, corners[c][1] * half_h)));
+        *v++ = p.x, *v++ = p.y, *v++ = p.z, *v++ = corners[c][2], *v++ = corners[c][3];
+    }
+    return v;
+}
+
+static void render_glyph_buffer(const float *vertices, int glyph_count, const float rgba[4])
+{
+    const render_frame *f = &render.frame;
+    glBindVertexArray(render.glyph_vertex_array);
+    glBindBuffer(GL_ARRAY_BUFFER, render.glyph_buffer);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(glyph_count * RENDER_FLOATS_PER_GLYPH * sizeof(float)), vertices,
+                 GL_STREAM_DRAW);
+    glDisable(GL_CULL_FACE);
+    GLuint p = render.glyph_program;
+    glUseProgram(p);
+    glUniformMatrix4fv(glGetUniformLocation(p, "u_view_projection"), 1, GL_FALSE, render_view_projection().m);
+    glUniform3fv(glGetUniformLocation(p, "u_camera"), 1, &f->eye.x);
+    glUniform3fv(glGetUniformLocation(p, "u_horizon"), 1, &f->horizon.x);
+    glUniform1f(glGetUniformLocation(p, "u_fog_density"), f->fog_density);
+    glUniform4fv(glGetUniformLocation(p, "u_color"), 1, rgba);
+    glUniform1i(glGetUniformLocation(p, "u_atlas"), 3);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, render.glyph_atlas);
+    glDrawArrays(GL_TRIANGLES, 0, glyph_count * 6);
+    /* Back to the program of the current pass. */
+    glUseProgram(render.pass == RENDER_PASS_SHADOW ? render.depth_program : render.lit_program);
+}
+
+void render_glyphs(const render_glyph *glyphs, int count, const float rgba[4])
+{
+    static float vertices[RENDER_MAX_GLYPHS * RENDER_FLOATS_PER_GLYPH];
+    if (count > RENDER_MAX_GLYPHS)
+        count = RENDER_MAX_GLYPHS;
+    float *v = vertices;
+    for (int i = 0; i < count; i++) {
+        const render_glyph *g = &glyphs[i];
+        vec3 right = vec3_make(cosf(g->yaw), 0, -sinf(g->yaw));
+        v = glyph_quad(v, g->centre, right, vec3_make(0, 1, 0), g->height_m / FONT_CELL_H, g->glyph);
+    }
+    render_glyph_buffer(vertices, count, rgba);
+}
+
+void render_text(const char *utf8, const mat4 *placement, float height_m, const float rgba[4])
+{
+    static font_quad quads[RENDER_MAX_GLYPHS];
+    static float vertices[RENDER_MAX_GLYPHS * RENDER_FLOATS_PER_GLYPH];
+    int count = font_layout(utf8, 0, 0, 1, FONT_ALIGN_CENTER_X | FONT_ALIGN_CENTER_Y, quads, RENDER_MAX_GLYPHS);
+    if (count > RENDER_MAX_GLYPHS)
+        count = RENDER_MAX_GLYPHS;
+    const float *m = placement->m;
+    vec3 right = vec3_make(m[0], m[1], m[2]), up = vec3_make(m[4], m[5], m[6]);
+    float pixel_m = height_m / FONT_CELL_H;
+    float *v = vertices;
+    for (int i = 0; i < count; i++) {
+        /* Layout is in font pixels with y down; the sign has y up. */
+        float cx = (quads[i].x0 + quads[i].x1) * 0.5f * pixel_m, cy = -(quads[i].y0 + quads[i].y1) * 0.5f * pixel_m;
+        vec3 centre = mat4_transform_point(placement, vec3_make(cx, cy, 0));
+        v = glyph_quad(v, centre, vec3_normalize(right), vec3_normalize(up), pixel_m * vec3_length(right),
+                       quads[i].glyph);
+    }
+    render_glyph_buffer(vertices, count, rgba);
 }

@@ -72,4 +72,25 @@ void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material 
  * drawn in the colour pass only, blended, no depth writes. */
 void render_points(const float *points_xyzw, int count, const float rgba[4]);
 
+/* Glyphs of the bitmap font standing in the world, each a quad turned
+ * about y (the falling ones and zeros, signs). Emissive and alpha-tested;
+ * they cast shadows too. */
+typedef struct render_glyph {
+    vec3 centre;
+    float yaw;          /* radians about y; 0 faces +z */
+    float height_m;     /* height of the glyph cell */
+    int glyph;          /* font glyph index */
+} render_glyph;
+
+#define RENDER_MAX_GLYPHS 4096
+
+/* The font atlas (text/text.h makes it) the glyph pass samples. */
+void render_set_glyph_atlas(GLuint atlas);
+void render_glyphs(const render_glyph *glyphs, int count, const float rgba[4]);
+
+/* A line of text on a sign: placed by `placement` (model space x right,
+ * y up, reading towards +z), centred on the origin, glyph cells height_m
+ * high. */
+void render_text(const char *utf8, const mat4 *placement, float height_m, const float rgba[4]);
+
 #endif

@@ -1,0 +1,17 @@
+// Alpha-tested ink: glyph pixels are on or off, so no sorting is needed and
+// depth stays correct.
+uniform sampler2D u_atlas;
+uniform vec4 u_color;
+uniform vec3 u_horizon;
+uniform float u_fog_density;
+in vec2 v_uv;
+in float v_distance;
+out vec4 o_color;
+
+void main()
+{
+    if (texture(u_atlas, v_uv).r < 0.5)
+        discard;
+    float fog = 1.0 - exp(-v_distance * u_fog_density);
+    o_color = vec4(mix(u_color.rgb, u_horizon, fog), u_color.a);
+}
