@@ -1,19 +1,23 @@
 #include "film/player.h"
 
+#include <ctype.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "config.h"
 #include "film/film.h"
+#include "film/soundtrack.h"
 #include "gfx/gl.h"
+#include "story/story.h"
 #include "sys/sys.h"
 
-#define PLAYER_SAMPLE_RATE 44100
 #define PLAYER_DEFAULT_WIDTH 1280
 #define PLAYER_DEFAULT_HEIGHT 720
 #if MM_DEV
 #define PLAYER_SEEK_SHORT_US 5000000
 #define PLAYER_SEEK_LONG_US 30000000
+#define PLAYER_FRAME_STEP_US (1000000 / 60)
+#define PLAYER_OVERLAY_SCALE 2
 #endif
 
 void player_say(const char *message)
@@ -23,11 +27,67 @@ void player_say(const char *message)
     fputc('\n', stderr);
 }
 
-/* The soundtrack arrives with the synthesizer; until then the device plays
- * silence, which already exercises opening it and the no-device path. */
+/* The film's clock. With an audio device the sound is the master: the
+ * film time is the position of the sample being heard, so the picture stays
+ * on the beat on any machine and across the device's latency. Without one a
+ * timer runs the film at the same pace. */
+typedef struct player_clock {
+    bool audio;
+    /* Written by the audio callback, read under the audio lock. */
+    soundtrack track;
+    int64_t rendered_frame;     /* first frame not yet rendered */
+    uint64_t rendered_at_us;    /* when the callback rendered it */
+    /* Main thread. */
+    int64_t film_us;            /* never runs backwards except on a seek */
+    uint64_t previous_us;
+    int buffer_frames;
+} player_clock;
+
 static void player_audio(float *stereo, int frames, void *user)
 {
-    memset(stereo, 0, (size_t)frames * 2 * sizeof *stereo);
+    player_clock *clock = user;
+    soundtrack_render(&clock->track, stereo, frames);
+    clock->rendered_frame = clock->track.frame;
+    clock->rendered_at_us = sys_time_us();
+}
+
+/* Moves the clock (and the sound) to film time t. */
+static void player_clock_seek(player_clock *clock, int64_t film_us)
+{
+    sys_audio_lock();
+    soundtrack_seek(&clock->track, soundtrack_frame_at(film_us));
+    clock->rendered_frame = clock->track.frame;
+    clock->rendered_at_us = sys_time_us();
+    sys_audio_unlock();
+    clock->film_us = film_us;
+    clock->previous_us = sys_time_us();
+}
+
+static int64_t player_clock_now(player_clock *clock, bool paused)
+{
+    uint64_t now_us = sys_time_us();
+    int64_t elapsed_us = (int64_t)(now_us - clock->previous_us);
+    clock->previous_us = now_us;
+    if (paused)
+        return clock->film_us;
+    if (!clock->audio) {
+        clock->film_us += elapsed_us;
+        return clock->film_us;
+    }
+    sys_audio_lock();
+    int64_t rendered = clock->rendered_frame;
+    uint64_t rendered_at = clock->rendered_at_us;
+    sys_audio_unlock();
+    /* The chunk just rendered and the one before it are still queued in
+     * the device; between callbacks the timer carries the position on. */
+    int64_t queued = 2 * (int64_t)clock->buffer_frames;
+    int64_t heard = rendered - queued + (int64_t)(now_us - rendered_at) * SOUNDTRACK_SAMPLE_RATE / 1000000;
+    if (heard > rendered - clock->buffer_frames)
+        heard = rendered - clock->buffer_frames;
+    int64_t film_us = heard * 1000000 / SOUNDTRACK_SAMPLE_RATE;
+    if (film_us > clock->film_us)
+        clock->film_us = film_us;
+    return clock->film_us;
 }
 
 typedef struct player_precalc {
@@ -46,6 +106,24 @@ static void player_show_progress(float fraction, void *user)
     if (sys_poll().quit)
         precalc->quit = true;
 }
+
+#if MM_DEV
+/* The T overlay: film time, beat and the last frame's time. */
+static void player_draw_overlay(const film_gpu *gpu, const film_world *world, int64_t film_us, double frame_ms,
+                                int width, int height)
+{
+    char line[128];
+    int n = snprintf(line, sizeof line, "%.2f S  BAR %d  ", (double)film_us * 1e-6,
+                     (int)((double)film_us * 1e-6 / STORY_SECONDS_PER_BAR) + 1);
+    for (const char *id = story_beats[world->beat].id; *id && n < 96; id++)
+        line[n++] = (char)toupper((unsigned char)*id);
+    snprintf(line + n, sizeof line - (size_t)n, "  FRAME %.1f MS", frame_ms);
+    const float shadow[4] = {0, 0, 0, 0.8f}, ink[4] = {1, 1, 0.6f, 1};
+    glViewport(0, 0, width, height);
+    text_draw(&gpu->text, line, 11, 11, PLAYER_OVERLAY_SCALE, FONT_ALIGN_LEFT, shadow, width, height);
+    text_draw(&gpu->text, line, 10, 10, PLAYER_OVERLAY_SCALE, FONT_ALIGN_LEFT, ink, width, height);
+}
+#endif
 
 int player_run(const player_desc *desc)
 {
@@ -68,46 +146,60 @@ int player_run(const player_desc *desc)
 
     static film_gpu gpu;
     static film_world world;
+    static player_clock clock;
     player_precalc precalc = {&gpu, false};
     if (!film_gpu_init(&gpu, player_show_progress, &precalc)) {
         player_say("the graphics driver rejected a shader");
         sys_close();
         return 1;
     }
-    if (!sys_audio_start(PLAYER_SAMPLE_RATE, player_audio, 0))
+    /* The clock starts after precalc, so the film begins at its first
+     * frame however long the preparation took. */
+    player_clock_seek(&clock, desc->start_us);
+    clock.audio = sys_audio_start(SOUNDTRACK_SAMPLE_RATE, player_audio, &clock);
+    if (!clock.audio)
         player_say("no audio device; playing silently");
+    clock.buffer_frames = sys_audio_buffer_frames();
+    player_clock_seek(&clock, desc->start_us);
 
     const int64_t end_us = film_end_us();
-    int64_t film_us = desc->start_us;
-    uint64_t previous_us = sys_time_us();
-    bool quit = precalc.quit;
+    bool quit = precalc.quit, paused = false;
 #if MM_DEV
-    bool paused = false;
+    bool overlay = false;
+    double frame_ms = 0;
+    uint64_t frame_started_us = sys_time_us();
 #endif
-    while (!quit && film_us < end_us) {
+    while (!quit) {
         sys_input input = sys_poll();
         quit = input.quit;
-        uint64_t now_us = sys_time_us();
-        int64_t elapsed_us = (int64_t)(now_us - previous_us);
-        previous_us = now_us;
 #if MM_DEV
+        int64_t seek_to = -1;
         for (int i = 0; i < input.key_count; i++) {
+            int64_t t = seek_to >= 0 ? seek_to : clock.film_us;
             switch (input.keys[i]) {
-            case SYS_KEY_SPACE: paused = !paused; break;
-            case SYS_KEY_LEFT: film_us -= PLAYER_SEEK_SHORT_US; break;
-            case SYS_KEY_RIGHT: film_us += PLAYER_SEEK_SHORT_US; break;
-            case SYS_KEY_DOWN: film_us -= PLAYER_SEEK_LONG_US; break;
-            case SYS_KEY_UP: film_us += PLAYER_SEEK_LONG_US; break;
-            case SYS_KEY_HOME: film_us = 0; break;
+            case SYS_KEY_SPACE:
+                paused = !paused;
+                /* Resume exactly where the picture stopped. */
+                seek_to = t;
+                sys_audio_pause(paused);
+                break;
+            case SYS_KEY_LEFT: seek_to = t - PLAYER_SEEK_SHORT_US; break;
+            case SYS_KEY_RIGHT: seek_to = t + PLAYER_SEEK_SHORT_US; break;
+            case SYS_KEY_DOWN: seek_to = t - PLAYER_SEEK_LONG_US; break;
+            case SYS_KEY_UP: seek_to = t + PLAYER_SEEK_LONG_US; break;
+            case SYS_KEY_HOME: seek_to = 0; break;
+            case SYS_KEY_BRACKET_LEFT: seek_to = paused ? t - PLAYER_FRAME_STEP_US : -1; break;
+            case SYS_KEY_BRACKET_RIGHT: seek_to = paused ? t + PLAYER_FRAME_STEP_US : -1; break;
+            case SYS_KEY_T: overlay = !overlay; break;
             default: break;
             }
         }
-        if (film_us < 0)
-            film_us = 0;
-        if (paused)
-            elapsed_us = 0;
+        if (seek_to >= 0)
+            player_clock_seek(&clock, seek_to < end_us ? seek_to : end_us);
 #endif
-        film_us += elapsed_us;
+        int64_t film_us = player_clock_now(&clock, paused);
+        if (film_us >= end_us)
+            break;
         film_world_advance(&world, film_us);
         int width, height;
         sys_drawable_size(&width, &height);
@@ -117,8 +209,16 @@ int player_run(const player_desc *desc)
         else
 #endif
             film_draw(&gpu, &world, film_us, width, height);
+#if MM_DEV
+        if (overlay)
+            player_draw_overlay(&gpu, &world, film_us, frame_ms, width, height);
+        uint64_t now_us = sys_time_us();
+        frame_ms = (double)(now_us - frame_started_us) * 1e-3;
+        frame_started_us = now_us;
+#endif
         sys_swap();
     }
+    sys_audio_stop();
     film_gpu_free(&gpu);
     sys_close();
     return 0;

@@ -70,5 +70,13 @@ uint64_t sys_time_us(void);
 typedef void (*sys_audio_callback)(float *stereo, int frames, void *user);
 bool sys_audio_start(int sample_rate, sys_audio_callback callback, void *user);
 void sys_audio_stop(void);
+/* While locked the callback does not run: the main thread may change what
+ * it reads (seek the soundtrack, read its position). */
+void sys_audio_lock(void);
+void sys_audio_unlock(void);
+void sys_audio_pause(bool paused);
+/* Frames the device holds between the callback and the speaker: how far
+ * what was just rendered is ahead of what is heard. */
+int sys_audio_buffer_frames(void);
 
 #endif

@@ -7,6 +7,7 @@ static struct {
     SDL_Window *window;
     SDL_GLContext context;
     SDL_AudioDeviceID audio;
+    int audio_buffer_frames;
     sys_audio_callback audio_callback;
     void *audio_user;
     uint64_t start_counter;
@@ -154,8 +155,32 @@ bool sys_audio_start(int sample_rate, sys_audio_callback callback, void *user)
     sys.audio = SDL_OpenAudioDevice(0, 0, &want, &have, 0);
     if (!sys.audio)
         return false;
+    sys.audio_buffer_frames = have.samples;
     SDL_PauseAudioDevice(sys.audio, 0);
     return true;
+}
+
+void sys_audio_lock(void)
+{
+    if (sys.audio)
+        SDL_LockAudioDevice(sys.audio);
+}
+
+void sys_audio_unlock(void)
+{
+    if (sys.audio)
+        SDL_UnlockAudioDevice(sys.audio);
+}
+
+void sys_audio_pause(bool paused)
+{
+    if (sys.audio)
+        SDL_PauseAudioDevice(sys.audio, paused);
+}
+
+int sys_audio_buffer_frames(void)
+{
+    return sys.audio_buffer_frames;
 }
 
 void sys_audio_stop(void)
