@@ -240,7 +240,7 @@ void film_draw_object(const film_gpu *gpu, const film_world *world, int object, 
     for (int i = 0; i < FILM_OBJECT_COUNT; i++)
         alone.models[i].draw_enabled = i == object;
     float t = (float)((double)time_us * 1e-6);
-    model_bounds box = model_world_bounds(&alone.models[object]);
+    model_bounds box = film_object_showcase_bounds(&alone, object);
     vec3 centre = vec3_scale(vec3_add(box.min, box.max), 0.5f);
     float radius = 0.5f * vec3_length(vec3_sub(box.max, box.min));
     float orbit = 0.6f + t * CAMERA_ORBIT_RAD_S;

@@ -32,6 +32,10 @@
  * last). Each is a model; --object NAME shows one alone. */
 typedef enum film_object_id {
     FILM_OBJECT_GROUND,
+    FILM_OBJECT_BUSHES,
+    FILM_OBJECT_STONE,
+    FILM_OBJECT_PLANE,
+    FILM_OBJECT_PROPELLER,
     FILM_OBJECT_CUBE,
     FILM_OBJECT_COUNT
 } film_object_id;
@@ -54,6 +58,12 @@ typedef struct film_cube {
     float spin;
 } film_cube;
 
+/* The plane circles overhead until the story flies it. */
+typedef struct film_plane {
+    float heading;          /* radians */
+    float propeller_angle;  /* radians */
+} film_plane;
+
 typedef struct film_world {
     bool started;
     sim_clock clock;
@@ -61,6 +71,7 @@ typedef struct film_world {
     int beat;
     model models[FILM_OBJECT_COUNT];
     film_cube cube;
+    film_plane plane;
 } film_world;
 
 typedef struct film_gpu {
@@ -107,6 +118,8 @@ void film_objects_draw(const film_world *world, const scene_view *view);
 /* --object NAME: the index of the object called name, or -1. */
 int film_object_find(const char *name);
 const char *film_object_name(int object);
+/* The world box --object frames for this object. */
+model_bounds film_object_showcase_bounds(const film_world *world, int object);
 /* One object alone, in a neutral grey studio light, the camera circling
  * its bounding box; steps the object's world to t like the film does. */
 void film_draw_object(const film_gpu *gpu, const film_world *world, int object, int64_t time_us, int width,

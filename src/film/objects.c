@@ -15,12 +15,33 @@
 #endif
 
 #include "render/render.h"
+#include "scene/bush.h"
+#include "scene/plane.h"
+#include "scene/stone.h"
 #include "story/story.h"
 
 /* Placeholder ground, with units. */
 #define GROUND_CELLS 96
 #define GROUND_SIZE_M 240.0f
 #define ROCK_TEXTURE_PER_M (1.0f / 24.0f)  /* the 3-D texture repeats every 24 m */
+
+/* Bushes: distinct shrubs from seeds, placed around the clearing. */
+#define BUSH_COUNT 6
+#define BUSH_RING_RADIUS_M 6.0f
+#define BUSH_FIRST_SEED 3
+
+/* The stone, its surface texture drifting (SPEC 3.8). */
+#define STONE_POSITION vec3_make(4.5f, 0.6f, -3.5f)
+#define STONE_SEED 7
+#define STONE_TEXTURE_DRIFT_M_S vec3_make(0.05f, 0.11f, 0.03f)
+#define STONE_TEXTURE_PER_M 0.35f
+
+/* The plane circling overhead. */
+#define PLANE_ALTITUDE_M 38.0f
+#define PLANE_CIRCLE_RADIUS_M 60.0f
+#define PLANE_TURN_RAD_S 0.18f
+#define PLANE_BANK_RAD 0.35f
+#define PROPELLER_RAD_S 60.0f
 
 /* The missing-model cube. */
 #define CUBE_HALF_SIZE_M 1.0f
@@ -86,6 +107,146 @@ static void ground_draw(const model *m, const scene_view *view)
 }
 
 static const model_class ground_class = {"ground", 0, 0, ground_draw, 0};
+
+/* ------------------------------------------------------------ bushes */
+
+static void build_bushes(geometry *g)
+{
+    static bush shrub;
+    for (int i = 0; i < BUSH_COUNT; i++) {
+        const bush_desc desc = {.branch_count = 34 + 6 * (i % 3), .joint_count = 9, .thickness = 0.035f,
+                                 .seed = BUSH_FIRST_SEED + (uint64_t)i * 8};
+        bush_generate(&desc, &shrub);
+        int first = g->vertex_count;
+        bush_build_geometry(&shrub, g);
+        float angle = (float)i * (2 * MM_PI / BUSH_COUNT) + 0.4f;
+        float radius = BUSH_RING_RADIUS_M * (0.8f + 0.1f * (float)(i % 4));
+        float x = sinf(angle) * radius, z = cosf(angle) * radius;
+        mat4 placement = mat4_placement(vec3_make(x, ground_height(x, z) - 0.05f, z), angle * 2.3f, 0,
+                                        1.6f + 0.3f * (float)(i % 3));
+        geometry_transform(g, first, &placement);
+    }
+}
+
+static void lit_draw(const model *m, const scene_view *view, int object, const render_material *material)
+{
+    mat4 placement = model_matrix(m);
+    render_mesh(&assets_of(view)->meshes[object], &placement, material);
+}
+
+static void bushes_draw(const model *m, const scene_view *view)
+{
+    const render_material bark = {.tint = {1, 1, 1, 1}};
+    lit_draw(m, view, FILM_OBJECT_BUSHES, &bark);
+}
+
+static const model_class bushes_class = {"bushes", 0, 0, bushes_draw, 0};
+
+/* ------------------------------------------------------------ stone */
+
+static void build_stone(geometry *g)
+{
+    const stone_desc desc = {.seed = STONE_SEED};
+    stone_build_geometry(&desc, g);
+}
+
+static void stone_reset(model *m, void *world)
+{
+    model_place(m, STONE_POSITION);
+}
+
+static void stone_draw(const model *m, const scene_view *view)
+{
+    const film_gpu *gpu = assets_of(view);
+    const render_material rock = {
+        .tint = {1, 1, 1, 1},
+        .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],
+        .detail_per_m = STONE_TEXTURE_PER_M,
+        .detail_amount = 1,
+        /* The texture flows over the surface: the stone looks alive. */
+        .detail_offset = vec3_scale(STONE_TEXTURE_DRIFT_M_S, view->time_seconds),
+    };
+    lit_draw(m, view, FILM_OBJECT_STONE, &rock);
+}
+
+static const model_class stone_class = {"stone", stone_reset, 0, stone_draw, 0};
+
+/* ------------------------------------------------------------ plane */
+
+static void build_plane(geometry *g)
+{
+    plane_build_geometry(&(plane_desc){0}, g);
+}
+
+static void build_propeller(geometry *g)
+{
+    plane_build_propeller(&(plane_desc){0}, g);
+}
+
+static void plane_place(model *m, const film_plane *plane)
+{
+    /* Flying along the tangent of its circle, banked into the turn. */
+    model_place(m, vec3_make(sinf(plane->heading) * PLANE_CIRCLE_RADIUS_M, PLANE_ALTITUDE_M,
+                             cosf(plane->heading) * PLANE_CIRCLE_RADIUS_M));
+    m->yaw = plane->heading + MM_PI * 0.5f;
+    m->pitch = 0;
+}
+
+static void plane_reset(model *m, void *context)
+{
+    film_world *world = context;
+    world->plane = (film_plane){0};
+    plane_place(m, &world->plane);
+}
+
+static void plane_step(model *m, float dt, void *context)
+{
+    film_plane *plane = &((film_world *)context)->plane;
+    plane->heading += PLANE_TURN_RAD_S * dt;
+    plane->propeller_angle += PROPELLER_RAD_S * dt;
+    if (plane->propeller_angle > 2 * MM_PI)
+        plane->propeller_angle -= 2 * MM_PI;
+    plane_place(m, plane);
+}
+
+/* The bank is a roll about the flight direction, which the model's yaw
+ * and pitch cannot say: it is applied here, inside the placement. */
+static mat4 plane_matrix(const model *m)
+{
+    float c = cosf(PLANE_BANK_RAD), s = sinf(PLANE_BANK_RAD);
+    const mat4 roll = {{c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+    return mat4_mul(model_matrix(m), roll);
+}
+
+static void plane_draw(const model *m, const scene_view *view)
+{
+    const render_material paint = {.tint = {1, 1, 1, 1}};
+    mat4 placement = plane_matrix(m);
+    render_mesh(&assets_of(view)->meshes[FILM_OBJECT_PLANE], &placement, &paint);
+}
+
+static void propeller_draw(const model *m, const scene_view *view)
+{
+    const film_world *world = world_of(view);
+    const model *airframe = &world->models[FILM_OBJECT_PLANE];
+    plane_anchors anchors = plane_anchor_points(&(plane_desc){0});
+    float a = world->plane.propeller_angle, c = cosf(a), s = sinf(a);
+    const mat4 spin = {{c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, anchors.propeller_pivot.x, anchors.propeller_pivot.y,
+                        anchors.propeller_pivot.z, 1}};
+    mat4 placement = mat4_mul(plane_matrix(airframe), spin);
+    const render_material paint = {.tint = {1, 1, 1, 1}, .double_sided = true};
+    render_mesh(&assets_of(view)->meshes[FILM_OBJECT_PROPELLER], &placement, &paint);
+}
+
+/* The propeller rides on the plane: its own model only says where to
+ * look for it (bounds follow the airframe). */
+static void propeller_step(model *m, float dt, void *context)
+{
+    m->position = ((film_world *)context)->models[FILM_OBJECT_PLANE].position;
+}
+
+static const model_class plane_class = {"plane", plane_reset, plane_step, plane_draw, 0};
+static const model_class propeller_class = {"propeller", 0, propeller_step, propeller_draw, 0};
 
 /* ------------------------------------------------------------ cube */
 
@@ -171,11 +332,22 @@ typedef struct film_object_desc {
     const model_class *kind;
     void (*build)(geometry *g);
     model_bounds bounds;
+    /* What --object frames, where that is not the whole bounding box (one
+     * bush of the ring, say); a zero box means the bounds. */
+    model_bounds showcase;
 } film_object_desc;
 
 static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
     [FILM_OBJECT_GROUND] = {&ground_class, build_ground,
                             {{-GROUND_SIZE_M / 2, -5, -GROUND_SIZE_M / 2}, {GROUND_SIZE_M / 2, 5, GROUND_SIZE_M / 2}}},
+    [FILM_OBJECT_BUSHES] = {&bushes_class, build_bushes,
+                            {{-BUSH_RING_RADIUS_M * 1.4f, -1, -BUSH_RING_RADIUS_M * 1.4f},
+                             {BUSH_RING_RADIUS_M * 1.4f, 3, BUSH_RING_RADIUS_M * 1.4f}},
+                            /* The first bush of the ring. */
+                            {{0.4f, -0.1f, 3.0f}, {3.4f, 1.9f, 5.8f}}},
+    [FILM_OBJECT_STONE] = {&stone_class, build_stone, {{-1.4f, -1.4f, -1.4f}, {1.4f, 1.4f, 1.4f}}},
+    [FILM_OBJECT_PLANE] = {&plane_class, build_plane, {{-5, -2, -4}, {5, 2, 4}}},
+    [FILM_OBJECT_PROPELLER] = {&propeller_class, build_propeller, {{-5, -2, -4}, {5, 2, 4}}},
     [FILM_OBJECT_CUBE] = {&cube_class, build_cube,
                           {{-CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M},
                            {CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M}}},
@@ -231,5 +403,13 @@ int film_object_find(const char *name)
 const char *film_object_name(int object)
 {
     return film_objects[object].kind->name;
+}
+
+model_bounds film_object_showcase_bounds(const film_world *world, int object)
+{
+    model_bounds box = film_objects[object].showcase;
+    bool unset = box.min.x == 0 && box.min.y == 0 && box.min.z == 0 && box.max.x == 0 && box.max.y == 0 &&
+                 box.max.z == 0;
+    return unset ? model_world_bounds(&world->models[object]) : box;
 }
 #endif

@@ -36,3 +36,18 @@ void geometry_triangle(geometry *g, uint32_t a, uint32_t b, uint32_t c)
     g->indices[g->index_count++] = b;
     g->indices[g->index_count++] = c;
 }
+
+void geometry_transform(geometry *g, int first_vertex, const mat4 *placement)
+{
+    int end = g->vertex_count < g->vertex_capacity ? g->vertex_count : g->vertex_capacity;
+    const float *m = placement->m;
+    for (int i = first_vertex; i < end; i++) {
+        float *p = g->vertices[i].position, *n = g->vertices[i].normal;
+        vec3 moved = mat4_transform_point(placement, vec3_make(p[0], p[1], p[2]));
+        vec3 turned = vec3_normalize(vec3_make(m[0] * n[0] + m[4] * n[1] + m[8] * n[2],
+                                               m[1] * n[0] + m[5] * n[1] + m[9] * n[2],
+                                               m[2] * n[0] + m[6] * n[1] + m[10] * n[2]));
+        p[0] = moved.x, p[1] = moved.y, p[2] = moved.z;
+        n[0] = turned.x, n[1] = turned.y, n[2] = turned.z;
+    }
+}

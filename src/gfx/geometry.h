@@ -47,4 +47,9 @@ uint32_t geometry_vertex(geometry *g, vec3 position, vec3 normal, const float co
 uint32_t geometry_vertex_uv(geometry *g, vec3 position, vec3 normal, const float color[4], float u, float v);
 void geometry_triangle(geometry *g, uint32_t a, uint32_t b, uint32_t c);
 
+/* Moves the vertices from first_vertex on by a placement (rotation and
+ * uniform scale, no shear): how one generator's output is put at several
+ * places in one mesh. */
+void geometry_transform(geometry *g, int first_vertex, const mat4 *placement);
+
 #endif
