@@ -90,9 +90,22 @@ static void outdoor_still_has_sky_above_and_snow_below(void **state)
     assert_int_equal(render(35, "320x180", "outdoor.png", path, sizeof path), 0);
     test_image image = test_load_png(path);
     assert_non_null(image.rgba);
-    const uint8_t *sky = test_pixel(&image, 10, 5), *snow = test_pixel(&image, 10, 170);
-    assert_true(sky[2] > sky[0] + 20);  /* blue above */
-    assert_true(snow[0] > 100 && snow[1] > 100 && snow[2] > 100);  /* pale below */
+    /* Blue sky in the top rows (mountains may cover part of them), pale
+     * snow across the bottom rows. */
+    int sky = 0, snow = 0, top = 0, bottom = 0;
+    for (int y = 0; y < image.height; y++)
+        for (int x = 0; x < image.width; x++) {
+            const uint8_t *p = test_pixel(&image, x, y);
+            if (y < image.height / 10) {
+                top++;
+                sky += p[2] > p[0] + 20 && p[2] > 120;
+            } else if (y > image.height * 8 / 10) {
+                bottom++;
+                snow += p[0] > 150 && p[1] > 150 && p[2] > 150;
+            }
+        }
+    assert_true(sky > top / 4);
+    assert_true(snow > bottom / 2);
     stbi_image_free(image.rgba);
     remove(path);
 }

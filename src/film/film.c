@@ -11,8 +11,8 @@
 #include "story/story.h"
 
 /* Camera and light, with units. */
-#define FOG_DENSITY_PER_M 0.006f
-#define CAMERA_ORBIT_RADIUS_M 9.0f
+#define FOG_DENSITY_PER_M 0.0022f
+#define CAMERA_ORBIT_RADIUS_M 14.0f
 #define CAMERA_ORBIT_RAD_S 0.12f
 #define CAMERA_HEIGHT_M 3.2f
 #define CAMERA_FOV_Y_RAD 0.9f
@@ -215,9 +215,12 @@ void film_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, in
     float t = (float)((double)time_us * 1e-6);
     clear_to_black(width, height);
     float orbit = t * CAMERA_ORBIT_RAD_S;
+    const terrain *ground = &film_land_get()->ground;
+    float eye_x = FILM_CLEARING_X + sinf(orbit) * CAMERA_ORBIT_RADIUS_M;
+    float eye_z = FILM_CLEARING_Z + cosf(orbit) * CAMERA_ORBIT_RADIUS_M;
     render_frame frame = {
-        .eye = vec3_make(sinf(orbit) * CAMERA_ORBIT_RADIUS_M, CAMERA_HEIGHT_M, cosf(orbit) * CAMERA_ORBIT_RADIUS_M),
-        .target = vec3_make(0, 1.6f, 0),
+        .eye = terrain_ground_point(ground, eye_x, eye_z, CAMERA_HEIGHT_M),
+        .target = terrain_ground_point(ground, FILM_CLEARING_X, FILM_CLEARING_Z, 1.6f),
         .fov_y = CAMERA_FOV_Y_RAD,
         .sun_direction = vec3_normalize(SUN_DIRECTION),
         .zenith = vec3_make(beat->sky_zenith[0], beat->sky_zenith[1], beat->sky_zenith[2]),

@@ -31,14 +31,31 @@
 /* Every object of the film, in drawing order (opaque first, transparent
  * last). Each is a model; --object NAME shows one alone. */
 typedef enum film_object_id {
-    FILM_OBJECT_GROUND,
+    FILM_OBJECT_TERRAIN,
+    FILM_OBJECT_GRASS,
     FILM_OBJECT_BUSHES,
     FILM_OBJECT_STONE,
     FILM_OBJECT_PLANE,
     FILM_OBJECT_PROPELLER,
     FILM_OBJECT_CUBE,
+    FILM_OBJECT_ICE,            /* transparent: drawn after everything solid */
     FILM_OBJECT_COUNT
 } film_object_id;
+
+/* The placeholder film's stage: a flat clearing beside a frozen pond near
+ * the middle of the map (the story issue sets the real locations). */
+#define FILM_CLEARING_X 84.0f
+#define FILM_CLEARING_Z (-4.0f)
+
+/* The land every object stands on, generated once (CPU only): the terrain
+ * and the ice in its hollows. */
+#include "scene/ice.h"
+#include "scene/terrain.h"
+typedef struct film_land {
+    terrain ground;
+    ice_sheet ice;
+} film_land;
+const film_land *film_land_get(void);
 
 /* Every texture the film generates at start-up, described as data: the
  * benchmark builds the same table. */

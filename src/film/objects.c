@@ -16,14 +16,19 @@
 
 #include "render/render.h"
 #include "scene/bush.h"
+#include "scene/grass.h"
 #include "scene/plane.h"
 #include "scene/stone.h"
 #include "story/story.h"
 
-/* Placeholder ground, with units. */
-#define GROUND_CELLS 96
-#define GROUND_SIZE_M 240.0f
-#define ROCK_TEXTURE_PER_M (1.0f / 24.0f)  /* the 3-D texture repeats every 24 m */
+/* The land: the 3-D rock texture repeats every 24 m on the terrain and is
+ * stretched four times on the ice (SPEC 3.8). */
+#define TERRAIN_MESH_STRIDE 2       /* mesh every other heightmap sample */
+#define ROCK_TEXTURE_PER_M (1.0f / 24.0f)
+#define ICE_TEXTURE_PER_M (1.0f / 96.0f)
+#define GRASS_TUFTS 900
+#define GRASS_RADIUS_M 40.0f
+#define GRASS_SEED 99
 
 /* Bushes: distinct shrubs from seeds, placed around the clearing. */
 #define BUSH_COUNT 6
@@ -31,7 +36,9 @@
 #define BUSH_FIRST_SEED 3
 
 /* The stone, its surface texture drifting (SPEC 3.8). */
-#define STONE_POSITION vec3_make(4.5f, 0.6f, -3.5f)
+#define STONE_X 63.0f              /* on the pond's ice, near its east shore */
+#define STONE_Z (-6.0f)
+#define STONE_SINK_M 0.35f          /* how deep the boulder sits in the ice */
 #define STONE_SEED 7
 #define STONE_TEXTURE_DRIFT_M_S vec3_make(0.05f, 0.11f, 0.03f)
 #define STONE_TEXTURE_PER_M 0.35f
@@ -60,39 +67,36 @@ static const film_world *world_of(const scene_view *view)
     return view->world;
 }
 
-/* ------------------------------------------------------------ ground */
+/* ------------------------------------------------------------ land */
+
+const film_land *film_land_get(void)
+{
+    static film_land land;
+    static bool ready;
+    if (!ready) {
+        const terrain_desc desc = {.seed = TERRAIN_SHIPPED_SEED};
+        float *maps = malloc(terrain_buffer_floats(&desc) * sizeof(float));
+        terrain_generate(&land.ground, &desc, maps);
+        uint8_t *labels = malloc(ice_label_bytes(&land.ground));
+        void *scratch = malloc(ice_scratch_bytes(&land.ground));
+        ice_find(&land.ice, &(ice_desc){0}, &land.ground, labels, scratch);
+        free(scratch);
+        ready = true;
+    }
+    return &land;
+}
 
 static float ground_height(float x, float z)
 {
-    /* Gentle hills from a few sines: a stand-in until the terrain
-     * generator lands; the cube's spot (the origin) stays flat. */
-    float d = sqrtf(x * x + z * z);
-    float hills = 2.5f * sinf(x * 0.045f) * cosf(z * 0.038f) + 1.2f * sinf((x + z) * 0.09f);
-    return hills * (1.0f - expf(-d * d / 400.0f));
+    return terrain_height_at(&film_land_get()->ground, x, z);
 }
 
-static void build_ground(geometry *g)
+static void build_terrain(geometry *g)
 {
-    enum { SIDE = GROUND_CELLS + 1 };
-    const float e = 0.5f;
-    for (int j = 0; j < SIDE; j++)
-        for (int i = 0; i < SIDE; i++) {
-            float x = (i / (float)GROUND_CELLS - 0.5f) * GROUND_SIZE_M;
-            float z = (j / (float)GROUND_CELLS - 0.5f) * GROUND_SIZE_M;
-            vec3 normal = vec3_normalize(vec3_make(ground_height(x - e, z) - ground_height(x + e, z), 2 * e,
-                                                   ground_height(x, z - e) - ground_height(x, z + e)));
-            const float snow[4] = {0.92f, 0.95f, 1.0f, 1};
-            geometry_vertex(g, vec3_make(x, ground_height(x, z), z), normal, snow);
-        }
-    for (int j = 0; j < GROUND_CELLS; j++)
-        for (int i = 0; i < GROUND_CELLS; i++) {
-            uint32_t a = (uint32_t)(j * SIDE + i), b = a + 1, c = a + SIDE, d = c + 1;
-            geometry_triangle(g, a, c, b);
-            geometry_triangle(g, b, c, d);
-        }
+    terrain_build_geometry(&film_land_get()->ground, TERRAIN_MESH_STRIDE, g);
 }
 
-static void ground_draw(const model *m, const scene_view *view)
+static void terrain_draw(const model *m, const scene_view *view)
 {
     const film_gpu *gpu = assets_of(view);
     const render_material material = {
@@ -103,10 +107,50 @@ static void ground_draw(const model *m, const scene_view *view)
         .detail_steep_only = true,
     };
     mat4 placement = model_matrix(m);
-    render_mesh(&gpu->meshes[FILM_OBJECT_GROUND], &placement, &material);
+    render_mesh(&gpu->meshes[FILM_OBJECT_TERRAIN], &placement, &material);
 }
 
-static const model_class ground_class = {"ground", 0, 0, ground_draw, 0};
+static const model_class terrain_class = {"terrain", 0, 0, terrain_draw, 0};
+
+static void build_ice(geometry *g)
+{
+    ice_build_geometry(&film_land_get()->ice, g);
+}
+
+static void ice_draw(const model *m, const scene_view *view)
+{
+    const film_gpu *gpu = assets_of(view);
+    const render_material material = {
+        .tint = {1, 1, 1, 1},
+        .transparent = true,
+        .double_sided = true,
+        .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],
+        .detail_per_m = ICE_TEXTURE_PER_M,
+        .detail_amount = 0.6f,
+    };
+    mat4 placement = model_matrix(m);
+    render_mesh(&gpu->meshes[FILM_OBJECT_ICE], &placement, &material);
+}
+
+static const model_class ice_class = {"ice", 0, 0, ice_draw, 0};
+
+static void build_grass(geometry *g)
+{
+    static vec3 spots[GRASS_TUFTS];
+    const film_land *land = film_land_get();
+    int placed = grass_place(&land->ground, &land->ice, GRASS_SEED,
+                             (grass_area){FILM_CLEARING_X, FILM_CLEARING_Z, GRASS_RADIUS_M}, GRASS_TUFTS, spots);
+    grass_build_field(spots, placed, GRASS_SEED, g);
+}
+
+static void grass_draw(const model *m, const scene_view *view)
+{
+    const render_material frozen = {.tint = {1, 1, 1, 1}, .double_sided = true};
+    mat4 placement = model_matrix(m);
+    render_mesh(&assets_of(view)->meshes[FILM_OBJECT_GRASS], &placement, &frozen);
+}
+
+static const model_class grass_class = {"grass", 0, 0, grass_draw, 0};
 
 /* ------------------------------------------------------------ bushes */
 
@@ -121,7 +165,7 @@ static void build_bushes(geometry *g)
         bush_build_geometry(&shrub, g);
         float angle = (float)i * (2 * MM_PI / BUSH_COUNT) + 0.4f;
         float radius = BUSH_RING_RADIUS_M * (0.8f + 0.1f * (float)(i % 4));
-        float x = sinf(angle) * radius, z = cosf(angle) * radius;
+        float x = FILM_CLEARING_X + sinf(angle) * radius, z = FILM_CLEARING_Z + cosf(angle) * radius;
         mat4 placement = mat4_placement(vec3_make(x, ground_height(x, z) - 0.05f, z), angle * 2.3f, 0,
                                         1.6f + 0.3f * (float)(i % 3));
         geometry_transform(g, first, &placement);
@@ -152,7 +196,9 @@ static void build_stone(geometry *g)
 
 static void stone_reset(model *m, void *world)
 {
-    model_place(m, STONE_POSITION);
+    const ice_lake *lake = ice_lake_at(&film_land_get()->ice, STONE_X, STONE_Z);
+    float floor = lake ? lake->level_m : ground_height(STONE_X, STONE_Z);
+    model_place(m, vec3_make(STONE_X, floor + 1.0f - STONE_SINK_M, STONE_Z));
 }
 
 static void stone_draw(const model *m, const scene_view *view)
@@ -167,6 +213,20 @@ static void stone_draw(const model *m, const scene_view *view)
         .detail_offset = vec3_scale(STONE_TEXTURE_DRIFT_M_S, view->time_seconds),
     };
     lit_draw(m, view, FILM_OBJECT_STONE, &rock);
+    /* Its reflection in the ice: the same stone mirrored about the ice
+     * plane (SPEC 3.8), seen through the translucent layers drawn later.
+     * The mirror turns the winding inside out, hence double-sided. */
+    const ice_lake *lake = ice_lake_at(&film_land_get()->ice, m->position.x, m->position.z);
+    if (!lake || render_current_pass() != RENDER_PASS_COLOR)
+        return;
+    mat4 mirror = mat4_identity();
+    mirror.m[5] = -1;
+    mirror.m[13] = 2 * lake->level_m;
+    mat4 reflected = mat4_mul(mirror, model_matrix(m));
+    render_material dim = rock;
+    dim.double_sided = true;
+    dim.tint[0] = dim.tint[1] = dim.tint[2] = 0.7f;
+    render_mesh(&assets_of(view)->meshes[FILM_OBJECT_STONE], &reflected, &dim);
 }
 
 static const model_class stone_class = {"stone", stone_reset, 0, stone_draw, 0};
@@ -186,8 +246,9 @@ static void build_propeller(geometry *g)
 static void plane_place(model *m, const film_plane *plane)
 {
     /* Flying along the tangent of its circle, banked into the turn. */
-    model_place(m, vec3_make(sinf(plane->heading) * PLANE_CIRCLE_RADIUS_M, PLANE_ALTITUDE_M,
-                             cosf(plane->heading) * PLANE_CIRCLE_RADIUS_M));
+    model_place(m, vec3_make(FILM_CLEARING_X + sinf(plane->heading) * PLANE_CIRCLE_RADIUS_M,
+                             ground_height(FILM_CLEARING_X, FILM_CLEARING_Z) + PLANE_ALTITUDE_M,
+                             FILM_CLEARING_Z + cosf(plane->heading) * PLANE_CIRCLE_RADIUS_M));
     m->yaw = plane->heading + MM_PI * 0.5f;
     m->pitch = 0;
 }
@@ -286,11 +347,16 @@ static void build_cube(geometry *g)
     }
 }
 
+static float cube_floor(void)
+{
+    return ground_height(FILM_CLEARING_X, FILM_CLEARING_Z) + CUBE_HALF_SIZE_M;
+}
+
 static void cube_reset(model *m, void *context)
 {
     film_world *world = context;
     world->cube = (film_cube){0};
-    model_place(m, vec3_make(0, CUBE_HALF_SIZE_M, 0));
+    model_place(m, vec3_make(FILM_CLEARING_X, cube_floor(), FILM_CLEARING_Z));
 }
 
 static void cube_step(model *m, float dt, void *context)
@@ -298,8 +364,8 @@ static void cube_step(model *m, float dt, void *context)
     film_cube *cube = &((film_world *)context)->cube;
     cube->velocity_y -= GRAVITY_M_S2 * dt;
     m->position.y += cube->velocity_y * dt;
-    if (m->position.y < CUBE_HALF_SIZE_M) {
-        m->position.y = CUBE_HALF_SIZE_M;
+    if (m->position.y < cube_floor()) {
+        m->position.y = cube_floor();
         cube->velocity_y = -cube->velocity_y * CUBE_RESTITUTION;
     }
     m->yaw += cube->spin * dt;
@@ -337,21 +403,31 @@ typedef struct film_object_desc {
     model_bounds showcase;
 } film_object_desc;
 
+#define LAND_HALF_M 800.0f   /* the terrain spans 1536 m; its box, with margin */
+
 static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
-    [FILM_OBJECT_GROUND] = {&ground_class, build_ground,
-                            {{-GROUND_SIZE_M / 2, -5, -GROUND_SIZE_M / 2}, {GROUND_SIZE_M / 2, 5, GROUND_SIZE_M / 2}}},
+    [FILM_OBJECT_TERRAIN] = {&terrain_class, build_terrain, {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}}},
+    [FILM_OBJECT_GRASS] = {&grass_class, build_grass,
+                           {{FILM_CLEARING_X - GRASS_RADIUS_M, 0, FILM_CLEARING_Z - GRASS_RADIUS_M},
+                            {FILM_CLEARING_X + GRASS_RADIUS_M, 60, FILM_CLEARING_Z + GRASS_RADIUS_M}},
+                           /* A few tufts at the middle of the field. */
+                           {{FILM_CLEARING_X + 6, 18, FILM_CLEARING_Z + 6}, {FILM_CLEARING_X + 9, 19.5f, FILM_CLEARING_Z + 9}}},
     [FILM_OBJECT_BUSHES] = {&bushes_class, build_bushes,
-                            {{-BUSH_RING_RADIUS_M * 1.4f, -1, -BUSH_RING_RADIUS_M * 1.4f},
-                             {BUSH_RING_RADIUS_M * 1.4f, 3, BUSH_RING_RADIUS_M * 1.4f}},
+                            {{FILM_CLEARING_X - BUSH_RING_RADIUS_M * 1.4f, 0, FILM_CLEARING_Z - BUSH_RING_RADIUS_M * 1.4f},
+                             {FILM_CLEARING_X + BUSH_RING_RADIUS_M * 1.4f, 60, FILM_CLEARING_Z + BUSH_RING_RADIUS_M * 1.4f}},
                             /* The first bush of the ring. */
-                            {{0.4f, -0.1f, 3.0f}, {3.4f, 1.9f, 5.8f}}},
+                            {{FILM_CLEARING_X + 0.4f, 16, FILM_CLEARING_Z + 3.0f}, {FILM_CLEARING_X + 3.4f, 21, FILM_CLEARING_Z + 5.8f}}},
     [FILM_OBJECT_STONE] = {&stone_class, build_stone, {{-1.4f, -1.4f, -1.4f}, {1.4f, 1.4f, 1.4f}}},
     [FILM_OBJECT_PLANE] = {&plane_class, build_plane, {{-5, -2, -4}, {5, 2, 4}}},
     [FILM_OBJECT_PROPELLER] = {&propeller_class, build_propeller, {{-5, -2, -4}, {5, 2, 4}}},
     [FILM_OBJECT_CUBE] = {&cube_class, build_cube,
                           {{-CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M},
                            {CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M}}},
+    [FILM_OBJECT_ICE] = {&ice_class, build_ice, {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
+                         /* The pond by the clearing. */
+                         {{30, 14, -30}, {72, 18, 20}}},
 };
+
 
 void film_objects_reset(film_world *world)
 {

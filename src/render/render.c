@@ -273,7 +273,7 @@ void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material 
     else
         glEnable(GL_CULL_FACE);
     if (render.pass == RENDER_PASS_SHADOW) {
-        if (material->no_shadow || material->tint[3] < 1)
+        if (material->no_shadow || material->transparent)
             return;
         glUniformMatrix4fv(render.depth_model, 1, GL_FALSE, model->m);
         gfx_mesh_draw(mesh);
@@ -292,7 +292,7 @@ void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material 
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, material->surface_texture ? material->surface_texture : render.white_texture_2d);
     glUniform1f(u->surface_amount, material->surface_texture ? 1.0f : 0.0f);
-    bool blend = material->tint[3] < 1;
+    bool blend = material->transparent;
     if (blend) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

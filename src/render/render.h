@@ -32,7 +32,8 @@ typedef enum render_pass {
 } render_pass;
 
 typedef struct render_material {
-    float tint[4];              /* multiplies the vertex colour; a < 1 blends */
+    float tint[4];              /* multiplies the vertex colour */
+    bool transparent;           /* blends by alpha, writes no depth, casts no shadow */
     bool unlit;                 /* emissive: ignores sun, sky and shadow */
     bool double_sided;          /* no back-face culling (leaves, cloth, ice) */
     bool no_shadow;             /* does not cast a shadow */
