@@ -35,7 +35,7 @@ DEV_LIBS   := -lSDL2 -lEGL -lstb -lm
 REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) -Os -DMM_DEV=0 -MMD -MP \
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
-	-fno-pie -fvisibility=hidden -fmerge-all-constants -fno-plt
+	-fno-pie -fvisibility=hidden -fmerge-all-constants -fno-plt -fno-math-errno
 REL_LDFLAGS := -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
 	-Wl,-Map,$(BUILD)/rel/missing-mesh.map
