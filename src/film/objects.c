@@ -26,8 +26,8 @@
 #define TERRAIN_MESH_STRIDE 2       /* mesh every other heightmap sample */
 #define ROCK_TEXTURE_PER_M (1.0f / 24.0f)
 #define ICE_TEXTURE_PER_M (1.0f / 96.0f)
-#define GRASS_TUFTS 900
-#define GRASS_RADIUS_M 40.0f
+#define GRASS_TUFTS 1500
+#define GRASS_RADIUS_M 25.0f
 #define GRASS_SEED 99
 
 /* Bushes: distinct shrubs from seeds, placed around the clearing. */
@@ -145,7 +145,8 @@ static void build_grass(geometry *g)
 
 static void grass_draw(const model *m, const scene_view *view)
 {
-    const render_material frozen = {.tint = {1, 1, 1, 1}, .double_sided = true};
+    /* Blades a few centimetres wide cast shadows no one would see. */
+    const render_material frozen = {.tint = {1, 1, 1, 1}, .double_sided = true, .no_shadow = true};
     mat4 placement = model_matrix(m);
     render_mesh(&assets_of(view)->meshes[FILM_OBJECT_GRASS], &placement, &frozen);
 }
@@ -399,24 +400,29 @@ typedef struct film_object_desc {
     void (*build)(geometry *g);
     model_bounds bounds;
     /* What --object frames, where that is not the whole bounding box (one
-     * bush of the ring, say); a zero box means the bounds. */
+     * bush of the ring, say); a zero box means the bounds. Its heights are
+     * metres above the ground at the box's centre. */
     model_bounds showcase;
 } film_object_desc;
 
 #define LAND_HALF_M 800.0f   /* the terrain spans 1536 m; its box, with margin */
 
 static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
-    [FILM_OBJECT_TERRAIN] = {&terrain_class, build_terrain, {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}}},
+    [FILM_OBJECT_TERRAIN] = {&terrain_class, build_terrain, {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
+                             /* The valley in the middle and the mountains around it. */
+                             {{-350, -20, -350}, {350, 120, 350}}},
     [FILM_OBJECT_GRASS] = {&grass_class, build_grass,
                            {{FILM_CLEARING_X - GRASS_RADIUS_M, 0, FILM_CLEARING_Z - GRASS_RADIUS_M},
                             {FILM_CLEARING_X + GRASS_RADIUS_M, 60, FILM_CLEARING_Z + GRASS_RADIUS_M}},
                            /* A few tufts at the middle of the field. */
-                           {{FILM_CLEARING_X + 6, 18, FILM_CLEARING_Z + 6}, {FILM_CLEARING_X + 9, 19.5f, FILM_CLEARING_Z + 9}}},
+                           {{FILM_CLEARING_X - 2.5f, -0.2f, FILM_CLEARING_Z - 2.5f},
+                            {FILM_CLEARING_X + 2.5f, 0.6f, FILM_CLEARING_Z + 2.5f}}},
     [FILM_OBJECT_BUSHES] = {&bushes_class, build_bushes,
                             {{FILM_CLEARING_X - BUSH_RING_RADIUS_M * 1.4f, 0, FILM_CLEARING_Z - BUSH_RING_RADIUS_M * 1.4f},
                              {FILM_CLEARING_X + BUSH_RING_RADIUS_M * 1.4f, 60, FILM_CLEARING_Z + BUSH_RING_RADIUS_M * 1.4f}},
                             /* The first bush of the ring. */
-                            {{FILM_CLEARING_X + 0.4f, 16, FILM_CLEARING_Z + 3.0f}, {FILM_CLEARING_X + 3.4f, 21, FILM_CLEARING_Z + 5.8f}}},
+                            {{FILM_CLEARING_X + 0.4f, -0.2f, FILM_CLEARING_Z + 3.0f},
+                             {FILM_CLEARING_X + 3.4f, 2.2f, FILM_CLEARING_Z + 5.8f}}},
     [FILM_OBJECT_STONE] = {&stone_class, build_stone, {{-1.4f, -1.4f, -1.4f}, {1.4f, 1.4f, 1.4f}}},
     [FILM_OBJECT_PLANE] = {&plane_class, build_plane, {{-5, -2, -4}, {5, 2, 4}}},
     [FILM_OBJECT_PROPELLER] = {&propeller_class, build_propeller, {{-5, -2, -4}, {5, 2, 4}}},
@@ -425,7 +431,7 @@ static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
                            {CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M}}},
     [FILM_OBJECT_ICE] = {&ice_class, build_ice, {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
                          /* The pond by the clearing. */
-                         {{30, 14, -30}, {72, 18, 20}}},
+                         {{3, -2, -36}, {69, 2, 24}}},
 };
 
 
@@ -486,6 +492,11 @@ model_bounds film_object_showcase_bounds(const film_world *world, int object)
     model_bounds box = film_objects[object].showcase;
     bool unset = box.min.x == 0 && box.min.y == 0 && box.min.z == 0 && box.max.x == 0 && box.max.y == 0 &&
                  box.max.z == 0;
-    return unset ? model_world_bounds(&world->models[object]) : box;
+    if (unset)
+        return model_world_bounds(&world->models[object]);
+    float ground = ground_height((box.min.x + box.max.x) * 0.5f, (box.min.z + box.max.z) * 0.5f);
+    box.min.y += ground;
+    box.max.y += ground;
+    return box;
 }
 #endif

@@ -7,7 +7,7 @@
 
 #define RENDER_SHADOW_DEPTH_M 600.0f   /* sun-space depth range of the map */
 #define RENDER_NEAR_M 0.1f
-#define RENDER_FAR_M 2000.0f
+#define RENDER_FAR_M 6000.0f
 #define RENDER_MAX_POINTS 8192
 
 /* One glyph quad: two triangles of position + atlas uv. */

@@ -44,7 +44,13 @@ void main()
 {
     vec3 normal = normalize(gl_FrontFacing ? v_normal : -v_normal);
     vec3 albedo = v_color.rgb * u_tint.rgb;
-    vec3 detail = texture(u_detail, (v_world + u_detail_offset) * u_detail_per_m).rgb * 1.15;
+    // Two scales of the same tiling texture, the second at an odd ratio so
+    // their repeats never line up; far away the fine one, whose repeat
+    // would show as a regular pattern across a mountainside, fades out.
+    vec3 p = (v_world + u_detail_offset) * u_detail_per_m;
+    vec3 fine = texture(u_detail, p).rgb, coarse = texture(u_detail, p * 0.137 + 0.31).rgb;
+    float far = clamp(length(v_world - u_camera) / 300.0, 0.0, 1.0);
+    vec3 detail = mix(fine * coarse * 1.6, coarse * 1.15, far);
     float steep = mix(1.0, clamp((0.97 - normal.y) * 6.0, 0.25, 1.0), u_detail_steep_only);
     albedo *= mix(vec3(1.0), detail, u_detail_amount * steep);
     albedo = mix(albedo, albedo * texture(u_surface, v_uv).rgb, u_surface_amount);
