@@ -247,7 +247,8 @@ void film_draw_object(const film_gpu *gpu, const film_world *world, int object, 
     vec3 centre = vec3_scale(vec3_add(box.min, box.max), 0.5f);
     float radius = 0.5f * vec3_length(vec3_sub(box.max, box.min));
     float orbit = 0.6f + t * CAMERA_ORBIT_RAD_S;
-    float distance = radius / sinf(CAMERA_FOV_Y_RAD * 0.5f) * 1.1f;
+    /* Close enough that the box fills most of the frame. */
+    float distance = radius / tanf(CAMERA_FOV_Y_RAD * 0.5f) * 0.85f;
     clear_to_black(width, height);
     render_frame frame = {
         .eye = vec3_add(centre, vec3_make(sinf(orbit) * distance * 0.9f, distance * 0.45f, cosf(orbit) * distance * 0.9f)),

@@ -304,7 +304,10 @@ static void propeller_draw(const model *m, const scene_view *view)
  * look for it (bounds follow the airframe). */
 static void propeller_step(model *m, float dt, void *context)
 {
-    m->position = ((film_world *)context)->models[FILM_OBJECT_PLANE].position;
+    const model *airframe = &((film_world *)context)->models[FILM_OBJECT_PLANE];
+    m->position = airframe->position;
+    m->yaw = airframe->yaw;
+    m->pitch = airframe->pitch;
 }
 
 static const model_class plane_class = {"plane", plane_reset, plane_step, plane_draw, 0};
@@ -376,10 +379,7 @@ static void cube_step(model *m, float dt, void *context)
 
 static void cube_draw(const model *m, const scene_view *view)
 {
-    const story_beat *beat = &story_beats[world_of(view)->beat];
-    const render_material material = {
-        .tint = {beat->object_tint[0], beat->object_tint[1], beat->object_tint[2], 1},
-    };
+    const render_material material = {.tint = {1, 1, 1, 1}};
     mat4 placement = model_matrix(m);
     render_mesh(&assets_of(view)->meshes[FILM_OBJECT_CUBE], &placement, &material);
     /* The engine's label floats above the placeholder, turned to face
@@ -425,7 +425,8 @@ static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
                              {FILM_CLEARING_X + 3.4f, 2.2f, FILM_CLEARING_Z + 5.8f}}},
     [FILM_OBJECT_STONE] = {&stone_class, build_stone, {{-1.4f, -1.4f, -1.4f}, {1.4f, 1.4f, 1.4f}}},
     [FILM_OBJECT_PLANE] = {&plane_class, build_plane, {{-5, -2, -4}, {5, 2, 4}}},
-    [FILM_OBJECT_PROPELLER] = {&propeller_class, build_propeller, {{-5, -2, -4}, {5, 2, 4}}},
+    /* The propeller disc at the nose, in the airframe's space. */
+    [FILM_OBJECT_PROPELLER] = {&propeller_class, build_propeller, {{-1.3f, -1.4f, 1.9f}, {1.3f, 1.2f, 2.8f}}},
     [FILM_OBJECT_CUBE] = {&cube_class, build_cube,
                           {{-CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M},
                            {CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M}}},

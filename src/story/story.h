@@ -47,9 +47,7 @@ typedef struct story_beat {
     const char *id;     /* stable name for tools and tests: "journey" */
     const char *title;  /* one line for --timeline */
 #endif
-    /* Placeholder-scene look until each beat has its own scene. */
-    float sky_zenith[3], sky_horizon[3];
-    float object_tint[3];
+    float sky_zenith[3], sky_horizon[3];    /* the sky's mood in this beat */
 } story_beat;
 
 extern const story_beat story_beats[BEAT_COUNT];
