@@ -167,8 +167,16 @@ static void noise_fill(const noise_desc *desc, float *out, noise_trace_fn trace,
                     splitting |= 1u << axis;
                     mid[axis] = lo[axis] + noise_split(width);
                     int below = mid[axis] - lo[axis], above = hi[axis] - mid[axis];
-                    weight_below[axis] = 1.0f / (float)below;
-                    weight_above[axis] = 1.0f / (float)above;
+                    if (desc->weights == NOISE_WEIGHTS_THESIS && below != above) {
+                        /* Interval of width + 1 elements (see noise.h). */
+                        weight_below[axis] = (float)above / (float)(width + 1);
+                        weight_above[axis] = (float)(below + 1) / (float)(width + 1);
+                    } else if (desc->weights == NOISE_WEIGHTS_THESIS) {
+                        weight_below[axis] = weight_above[axis] = 0.5f;
+                    } else {
+                        weight_below[axis] = 1.0f / (float)below;
+                        weight_above[axis] = 1.0f / (float)above;
+                    }
                     octave[axis] = noise_octave(below < above ? below : above);
                 }
                 axes_split |= splitting;

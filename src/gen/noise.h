@@ -20,7 +20,8 @@
        of 16 = 7/15 of element 0 + 8/15 of element 15; a 2^n+1 midpoint is
        the plain mean, as in method 1). Across axes, closer pairs count
        more; in a cube all pairs are equally far, so it is the plain mean
-       of the 2k neighbours, as in the thesis.
+       of the 2k neighbours, as in the thesis. The thesis' own method-2
+       weights (7/16 and 9/16 for 16 elements) are NOISE_WEIGHTS_THESIS.
      - Seamless tiling (method 3), per axis: the last element's right
        neighbour is element 0 of the next copy, so an axis of length L is
        refined over L intervals instead of L-1 and the array tiles.
@@ -50,6 +51,7 @@
      smoothing  amplitude divisor per octave; 0: 2. Typical 1.6 (rocky)
                 to 3 (rolling hills); 1 keeps every octave equally strong.
      seed       any value; the same desc always gives the same array
+     weights    NOISE_WEIGHTS_DISTANCE (0) or NOISE_WEIGHTS_THESIS
 
    Typical values
      64x64x64 wrapping for the 3-D rock/snow texture, 256x256 or larger
@@ -63,6 +65,20 @@
 
 #define NOISE_MAX_DIMS 4
 
+/* How a split point averages the ends of its interval. */
+typedef enum noise_weights {
+    /* Inverse distance: exact linear interpolation, so a 2^n+1 midpoint is
+       the plain mean (method 1) and any length without offsets is a
+       straight line. The intro uses these. */
+    NOISE_WEIGHTS_DISTANCE = 0,
+    /* The thesis' method 2 as written: for an interval of N elements split
+       at M, the left end weighs (right - M) / N and the right end
+       (M - left + 1) / N (16 elements: 7/16 and 9/16); a 2^n+1 interval
+       takes the plain mean as in method 1. Kept for the worked examples;
+       it leans towards the right end by half an element. */
+    NOISE_WEIGHTS_THESIS,
+} noise_weights;
+
 typedef struct noise_desc {
     int dims;
     int size[NOISE_MAX_DIMS];
@@ -70,6 +86,7 @@ typedef struct noise_desc {
     float range;
     float smoothing;
     uint64_t seed;
+    noise_weights weights;
 } noise_desc;
 
 /* Number of floats noise_generate writes for desc. */

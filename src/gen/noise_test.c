@@ -325,11 +325,32 @@ static void noise_method2_splits_sixteen_at_powers_of_two(void **state)
     assert_int_equal(log.count, 16);
     assert_order_starts_with(&log, expected, 16);
     /* Distance weights: P8 is 8 from P0 and 7 from P15, so P15 weighs 8/15.
-       (The thesis quotes 7/16 and 9/16, which would not give method 1's
-       plain mean for 2^n+1 lengths; SPEC asks for distance weights.) */
+       The thesis' own 7/16 and 9/16 are NOISE_WEIGHTS_THESIS, tested
+       below. */
     assert_float_equal(mean_recorded_for(&log, 8), (7 * v[0] + 8 * v[15]) / 15, MEAN_TOLERANCE);
     assert_float_equal(mean_recorded_for(&log, 12), (3 * v[8] + 4 * v[15]) / 7, MEAN_TOLERANCE);
     assert_float_equal(mean_recorded_for(&log, 14), (1 * v[12] + 2 * v[15]) / 3, MEAN_TOLERANCE);
+}
+
+static void noise_thesis_weights_give_the_worked_sixteen(void **state)
+{
+    /* Thesis 3.3, in its own numbers: P8 = 7/16 P0 + 9/16 P15 ("the
+       length of B over the length of the array" and "of A"), then
+       P12 = 3/8 P8 + 5/8 P15; the 2^n+1 part 0-8 takes plain means. */
+    noise_desc desc = { .size = { 16 }, .seed = 9, .weights = NOISE_WEIGHTS_THESIS };
+    float v[16];
+    trace_log log = { 0 };
+    noise_generate_traced(&desc, v, record, &log);
+    assert_int_equal(log.count, 16);
+    assert_float_equal(mean_recorded_for(&log, 8), 7.0f / 16 * v[0] + 9.0f / 16 * v[15], MEAN_TOLERANCE);
+    assert_float_equal(mean_recorded_for(&log, 12), 3.0f / 8 * v[8] + 5.0f / 8 * v[15], MEAN_TOLERANCE);
+    assert_float_equal(mean_recorded_for(&log, 4), (v[0] + v[8]) / 2, MEAN_TOLERANCE);
+    /* The two weightings really differ on the uneven split. */
+    noise_desc distance = desc;
+    distance.weights = NOISE_WEIGHTS_DISTANCE;
+    float w[16];
+    noise_generate(&distance, w);
+    assert_true(v[8] != w[8]);
 }
 
 static void noise_without_offsets_is_the_straight_line_between_the_ends(void **state)
@@ -408,6 +429,7 @@ int main(void)
         cmocka_unit_test(noise_normalize_maps_a_constant_array_to_lo),
         cmocka_unit_test(noise_method1_orders_nine_elements),
         cmocka_unit_test(noise_method2_splits_sixteen_at_powers_of_two),
+        cmocka_unit_test(noise_thesis_weights_give_the_worked_sixteen),
         cmocka_unit_test(noise_without_offsets_is_the_straight_line_between_the_ends),
         cmocka_unit_test(noise_method4_orders_a_5x4_wrapping_grid),
         cmocka_unit_test(noise_method4_orders_a_4x4x4_wrapping_cube),
