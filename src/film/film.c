@@ -27,6 +27,11 @@
 #define ROCK_TEXTURE_SIDE 64        /* texels per side of the 3-D texture (thesis: 64) */
 #define ROCK_TEXTURE_SEED 0x524f434bu
 #define ROCK_TEXTURE_SMOOTHING 1.7f
+#define STONE_TEXTURE_SIDE 32
+#define STONE_TEXTURE_SEED 0x53544f4eu
+#define FLAG_TEXTURE_WIDTH 128
+#define FLAG_TEXTURE_HEIGHT 64
+#define FLAG_TEXTURE_SEED 0x464c4147u
 
 #define CAPTION_FADE_S 0.8f
 #define CAPTION_BOTTOM_MARGIN 0.08f /* of the picture height */
@@ -99,11 +104,30 @@ const texture_desc film_textures[FILM_TEXTURE_COUNT] = {
                   .seed = ROCK_TEXTURE_SEED},
         .gradient = &gradient_terrain_rock_snow,
     },
+    [FILM_TEXTURE_STONE] = {
+        .noise = {.dims = 3,
+                  .size = {STONE_TEXTURE_SIDE, STONE_TEXTURE_SIDE, STONE_TEXTURE_SIDE},
+                  .wrap = {true, true, true},
+                  .smoothing = 1.5f,
+                  .seed = STONE_TEXTURE_SEED},
+        .gradient = &gradient_stone,
+    },
+    /* Stretched along the cloth: a woven, weathered banner. */
+    [FILM_TEXTURE_FLAG] = {
+        .noise = {.dims = 2,
+                  .size = {FLAG_TEXTURE_WIDTH, FLAG_TEXTURE_HEIGHT},
+                  .wrap = {true, true},
+                  .smoothing = 2.2f,
+                  .seed = FLAG_TEXTURE_SEED},
+        .gradient = &gradient_flag,
+    },
 };
 
 #if MM_DEV
 const char *const film_texture_names[FILM_TEXTURE_COUNT] = {
     [FILM_TEXTURE_ROCK] = "rock",
+    [FILM_TEXTURE_STONE] = "stone",
+    [FILM_TEXTURE_FLAG] = "flag",
 };
 #endif
 

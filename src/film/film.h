@@ -61,6 +61,8 @@ const film_land *film_land_get(void);
  * benchmark builds the same table. */
 typedef enum film_texture_id {
     FILM_TEXTURE_ROCK,      /* 3-D rock and snow, sampled at world position */
+    FILM_TEXTURE_STONE,     /* 3-D, the animated stone's drifting surface */
+    FILM_TEXTURE_FLAG,      /* 2-D cloth, through the flag's uv */
     FILM_TEXTURE_COUNT
 } film_texture_id;
 extern const texture_desc film_textures[FILM_TEXTURE_COUNT];

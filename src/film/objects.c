@@ -104,7 +104,7 @@ static void terrain_draw(const model *m, const scene_view *view)
         .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],
         .detail_per_m = ROCK_TEXTURE_PER_M,
         .detail_amount = 1,
-        .detail_steep_only = true,
+        .detail_terrain = true,
     };
     mat4 placement = model_matrix(m);
     render_mesh(&gpu->meshes[FILM_OBJECT_TERRAIN], &placement, &material);
@@ -207,7 +207,7 @@ static void stone_draw(const model *m, const scene_view *view)
     const film_gpu *gpu = assets_of(view);
     const render_material rock = {
         .tint = {1, 1, 1, 1},
-        .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],
+        .detail_texture = gpu->textures[FILM_TEXTURE_STONE],
         .detail_per_m = STONE_TEXTURE_PER_M,
         .detail_amount = 1,
         /* The texture flows over the surface: the stone looks alive. */

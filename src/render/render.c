@@ -15,7 +15,7 @@
 
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
-        detail, detail_per_m, detail_amount, detail_offset, detail_steep_only, surface, surface_amount,
+        detail, detail_per_m, detail_amount, detail_offset, detail_terrain, surface, surface_amount,
         shadow_map, shadow_texel;
 } render_lit_uniforms;
 
@@ -51,7 +51,7 @@ static void render_lit_locations(void)
     LOCATE(detail_per_m);
     LOCATE(detail_amount);
     LOCATE(detail_offset);
-    LOCATE(detail_steep_only);
+    LOCATE(detail_terrain);
     LOCATE(surface);
     LOCATE(surface_amount);
     LOCATE(shadow_map);
@@ -288,7 +288,7 @@ void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material 
     glUniform1f(u->detail_amount, material->detail_texture ? material->detail_amount : 0.0f);
     glUniform1f(u->detail_per_m, material->detail_per_m);
     glUniform3fv(u->detail_offset, 1, &material->detail_offset.x);
-    glUniform1f(u->detail_steep_only, material->detail_steep_only ? 1.0f : 0.0f);
+    glUniform1f(u->detail_terrain, material->detail_terrain ? 1.0f : 0.0f);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, material->surface_texture ? material->surface_texture : render.white_texture_2d);
     glUniform1f(u->surface_amount, material->surface_texture ? 1.0f : 0.0f);

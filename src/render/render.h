@@ -40,7 +40,9 @@ typedef struct render_material {
     GLuint detail_texture;      /* 3-D, sampled at world position; 0 = none */
     float detail_per_m;
     float detail_amount;        /* 0..1 */
-    bool detail_steep_only;     /* rock on slopes, snow on the flats */
+    /* Terrain: rock shows on slopes and snow on the flats, and the texture
+     * is sampled at two scales so its repeat never shows on a mountain. */
+    bool detail_terrain;
     vec3 detail_offset;         /* moves the texture (animated surfaces) */
     GLuint surface_texture;     /* 2-D, through the vertex uv; 0 = none */
 } render_material;

@@ -13,7 +13,7 @@ uniform sampler3D u_detail;
 uniform float u_detail_per_m;
 uniform float u_detail_amount;
 uniform vec3 u_detail_offset;
-uniform float u_detail_steep_only; // 1 = rock shows on slopes, snow on flats
+uniform float u_detail_terrain; // 1 = terrain: two scales, rock on slopes
 // 2-D texture through the vertex uv (the flag).
 uniform sampler2D u_surface;
 uniform float u_surface_amount;
@@ -44,14 +44,16 @@ void main()
 {
     vec3 normal = normalize(gl_FrontFacing ? v_normal : -v_normal);
     vec3 albedo = v_color.rgb * u_tint.rgb;
-    // Two scales of the same tiling texture, the second at an odd ratio so
-    // their repeats never line up; far away the fine one, whose repeat
-    // would show as a regular pattern across a mountainside, fades out.
+    // A detail texture tints the surface (2.0: its colours are the
+    // surface's, vertex colour 0.5 grey). The terrain samples it at two
+    // scales, the second at an odd ratio so their repeats never line up,
+    // and far away the fine one, whose repeat would show as a regular
+    // pattern across a mountainside, fades out.
     vec3 p = (v_world + u_detail_offset) * u_detail_per_m;
     vec3 fine = texture(u_detail, p).rgb, coarse = texture(u_detail, p * 0.137 + 0.31).rgb;
     float far = clamp(length(v_world - u_camera) / 300.0, 0.0, 1.0);
-    vec3 detail = mix(fine * coarse * 1.6, coarse * 1.15, far);
-    float steep = mix(1.0, clamp((0.97 - normal.y) * 6.0, 0.25, 1.0), u_detail_steep_only);
+    vec3 detail = mix(fine * 2.0, mix(fine * coarse * 1.6, coarse * 1.15, far), u_detail_terrain);
+    float steep = mix(1.0, clamp((0.97 - normal.y) * 6.0, 0.25, 1.0), u_detail_terrain);
     albedo *= mix(vec3(1.0), detail, u_detail_amount * steep);
     albedo = mix(albedo, albedo * texture(u_surface, v_uv).rgb, u_surface_amount);
 
