@@ -15,6 +15,9 @@
 #                       tools/NAME/*_test.c tests it, linked with its other files
 #   bench/*.c           benchmark programs, run by `make bench`
 #   src/gfx/shaders/*.glsl  embedded by tools/text2c into build/gen/shaders.h
+#   assets/gradients/*.ggr  -> build/gen/gradients.h  (tools/ggr2c)
+#   assets/font/font.pbm    -> build/gen/font_data.h  (tools/font2c, checks captions)
+#   assets/music/*.song     -> build/gen/song_data.h  (tools/song2c)
 
 CC      ?= cc
 BUILD   := build
@@ -63,6 +66,12 @@ ifneq ($(wildcard tools/ggr2c/main.c),)
 GEN += $(BUILD)/gen/gradients.h
 endif
 endif
+SONG_SRC := $(wildcard assets/music/missing_mesh.song)
+ifneq ($(SONG_SRC),)
+ifneq ($(wildcard tools/song2c/main.c),)
+GEN += $(BUILD)/gen/song_data.h
+endif
+endif
 ifneq ($(FONT_SRC),)
 ifneq ($(wildcard tools/font2c/main.c),)
 GEN += $(BUILD)/gen/font_data.h
@@ -87,6 +96,10 @@ $(BUILD)/gen/shaders.h: $(BUILD)/tools/text2c $(SHADERS)
 $(BUILD)/gen/gradients.h: $(BUILD)/tools/ggr2c $(GRADIENTS)
 	@mkdir -p $(dir $@)
 	$(BUILD)/tools/ggr2c -o $@ $(GRADIENTS)
+
+$(BUILD)/gen/song_data.h: $(BUILD)/tools/song2c $(SONG_SRC)
+	@mkdir -p $(dir $@)
+	$(BUILD)/tools/song2c -o $@ $(SONG_SRC)
 
 $(BUILD)/gen/font_data.h: $(BUILD)/tools/font2c $(FONT_SRC) assets/font/charset.txt $(TEXT_SRC)
 	@mkdir -p $(dir $@)

@@ -44,6 +44,9 @@ static void malformed_arguments_exit_2_with_a_message(void **state)
         {"--object", "--object"},
         {"--object no-such-thing", "no-such-thing"},
         {"--object list --timeline", "combined"},
+        {"--wav song.mp3", "song.mp3"},
+        {"--wav a.wav --fps 30", "--fps"},
+        {"--wav a.wav --capture b.mp4", "combined"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         run_dev(cases[i].arguments);
@@ -91,6 +94,23 @@ static void object_list_names_objects_that_render(void **state)
     remove(path);
 }
 
+static void wav_writes_the_requested_span_of_the_soundtrack(void **state)
+{
+    static char path[256], arguments[512];
+    snprintf(path, sizeof path, "/tmp/mm-wav-%d.wav", (int)getpid());
+    snprintf(arguments, sizeof arguments, "--wav %s --from 50 --to 52.5", path);
+    run_dev(arguments);
+    assert_int_equal(run.status, 0);
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    long bytes = ftell(f);
+    fclose(f);
+    remove(path);
+    /* 2.5 s of 16-bit stereo at 44.1 kHz after a 44-byte header. */
+    assert_int_equal(bytes, 44 + (long)(2.5 * 44100) * 4);
+}
+
 static void timeline_lists_beats_with_increasing_times(void **state)
 {
     run_dev("--timeline");
@@ -122,6 +142,7 @@ int main(void)
         cmocka_unit_test(help_prints_usage_and_succeeds),
         cmocka_unit_test(timeline_lists_beats_with_increasing_times),
         cmocka_unit_test(object_list_names_objects_that_render),
+        cmocka_unit_test(wav_writes_the_requested_span_of_the_soundtrack),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }

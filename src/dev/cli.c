@@ -22,9 +22,11 @@ const char cli_usage[] =
     "  --object list          print the object names\n"
     "  --capture FILE.mp4     render the film to video with its sound, headless (.mkv: lossless)\n"
     "  --fps N                frames per second of a capture (default 60)\n"
-    "  --from SECONDS         where a capture starts (default 0)\n"
-    "  --to SECONDS           where a capture ends (default the end of the film)\n"
+    "  --from SECONDS         where a capture or --wav starts (default 0)\n"
+    "  --to SECONDS           where a capture or --wav ends (default the end of the film)\n"
     "  --contact-sheet FILE.png  one labelled still per beat, tiled\n"
+    "  --wav FILE.wav         write the soundtrack (or its --from/--to span) as 16-bit WAV\n"
+    "  --mute                 play without sound\n"
     "keys while playing: Esc quits, Space pauses, Left/Right seek 5 s, Down/Up seek 30 s, Home restarts\n";
 
 static bool parse_seconds(const char *text, double limit, double *out)
@@ -81,7 +83,7 @@ static bool parse_fps(const char *text, int *out)
 static bool takes_value(const char *arg)
 {
     static const char *const with_value[] = {"--size", "--start", "--still", "--out", "--object", "--capture",
-                                             "--fps", "--from", "--to", "--contact-sheet"};
+                                             "--fps", "--from", "--to", "--contact-sheet", "--wav"};
     for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
         if (!strcmp(arg, with_value[i]))
             return true;
@@ -132,6 +134,12 @@ cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *op
             if (!ends_with(value, ".mp4") && !ends_with(value, ".mkv"))
                 CLI_FAIL("--capture '%s': expected a file name ending in .mp4 (H.264) or .mkv (lossless)", value);
             options->capture_path = value;
+        } else if (!strcmp(arg, "--wav")) {
+            if (!ends_with(value, ".wav"))
+                CLI_FAIL("--wav '%s': expected a file name ending in .wav", value);
+            options->wav_path = value;
+        } else if (!strcmp(arg, "--mute")) {
+            options->mute = true;
         } else if (!strcmp(arg, "--contact-sheet")) {
             if (!ends_with(value, ".png"))
                 CLI_FAIL("--contact-sheet '%s': expected a file name ending in .png", value);
@@ -154,17 +162,24 @@ cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *op
             CLI_FAIL("unexpected argument '%s'", arg);
         }
     }
-    bool capture = options->capture_path, sheet = options->contact_sheet_path;
+    bool capture = options->capture_path, sheet = options->contact_sheet_path, wav = options->wav_path;
+    /* --wav takes its start from --from, or from --start as a player would. */
+    if (wav && !span && options->start_seconds > 0) {
+        options->from_seconds = options->start_seconds;
+        span = true;
+    }
     bool list = options->object && !strcmp(options->object, "list");
     if (still && !options->out_path)
         CLI_FAIL("--still needs --out FILE.png");
     if (!still && options->out_path)
         CLI_FAIL("--out is only used with --still");
-    if (still + timeline + help + capture + sheet + list > 1)
-        CLI_FAIL("--still, --capture, --contact-sheet, --timeline, --object list and --help cannot be combined");
-    if ((span || options->fps) && !capture)
-        CLI_FAIL("--from, --to and --fps are only used with --capture");
-    if (capture && options->to_seconds <= options->from_seconds)
+    if (still + timeline + help + capture + sheet + list + wav > 1)
+        CLI_FAIL("--still, --capture, --wav, --contact-sheet, --timeline, --object list and --help cannot be combined");
+    if (span && !capture && !wav)
+        CLI_FAIL("--from and --to are only used with --capture or --wav");
+    if (options->fps && !capture)
+        CLI_FAIL("--fps is only used with --capture");
+    if ((capture || wav) && options->to_seconds <= options->from_seconds)
         CLI_FAIL("--to %g must come after --from %g", options->to_seconds, options->from_seconds);
     if (options->object && (capture || sheet) && !list)
         CLI_FAIL("--object shows one object live or as a --still, not in a capture");
@@ -174,6 +189,7 @@ cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *op
                       : list     ? CLI_OBJECT_LIST
                       : still    ? CLI_STILL
                       : capture  ? CLI_CAPTURE
+                      : wav      ? CLI_WAV
                       : sheet    ? CLI_CONTACT_SHEET
                                  : CLI_PLAY;
     return CLI_OK;

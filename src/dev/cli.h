@@ -4,6 +4,7 @@
  *     missing-mesh-dev --still SECONDS --out FILE.png [--size WxH]
  *     missing-mesh-dev --object NAME [--still SECONDS --out FILE.png]
  *     missing-mesh-dev --capture FILE.mp4 [--size WxH] [--fps N] [--from S] [--to S]
+ *     missing-mesh-dev --wav FILE.wav [--from S | --start S] [--to S]
  *     missing-mesh-dev --contact-sheet FILE.png
  *     missing-mesh-dev --object list | --timeline | --help
  *
@@ -32,6 +33,7 @@ typedef enum cli_action {
     CLI_TIMELINE,
     CLI_OBJECT_LIST,
     CLI_CAPTURE,
+    CLI_WAV,
     CLI_CONTACT_SHEET,
     CLI_HELP,
 } cli_action;
@@ -45,6 +47,8 @@ typedef struct cli_options {
     const char *out_path;
     const char *object;     /* --object NAME: show one object alone; 0 = the film */
     const char *capture_path;
+    const char *wav_path;
+    bool mute;              /* play without opening the audio device */
     const char *contact_sheet_path;
     int fps;                /* 0 = not given */
     double from_seconds, to_seconds;    /* capture span; to defaults to the end */

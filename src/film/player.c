@@ -156,8 +156,13 @@ int player_run(const player_desc *desc)
     /* The clock starts after precalc, so the film begins at its first
      * frame however long the preparation took. */
     player_clock_seek(&clock, desc->start_us);
-    clock.audio = sys_audio_start(SOUNDTRACK_SAMPLE_RATE, player_audio, &clock);
-    if (!clock.audio)
+#if MM_DEV
+    bool mute = desc->mute;
+#else
+    const bool mute = false;
+#endif
+    clock.audio = !mute && sys_audio_start(SOUNDTRACK_SAMPLE_RATE, player_audio, &clock);
+    if (!clock.audio && !mute)
         player_say("no audio device; playing silently");
     clock.buffer_frames = sys_audio_buffer_frames();
     player_clock_seek(&clock, desc->start_us);

@@ -19,6 +19,7 @@ typedef struct player_desc {
     int64_t start_us;       /* film time to start at */
 #if MM_DEV
     int object;             /* -1: the film; otherwise show this object alone */
+    bool mute;              /* no audio device: the timer is the clock */
 #endif
 } player_desc;
 

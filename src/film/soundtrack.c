@@ -1,16 +1,19 @@
 #include "film/soundtrack.h"
 
-#include <string.h>
-
-/* Silence until the synthesizer is wired in: the clock, seeking and the
- * capture's audio track already run through here. */
 void soundtrack_seek(soundtrack *track, int64_t frame)
 {
+    if (!track->ready) {
+        synth_player_init(&track->player, &song_missing_mesh);
+        track->ready = true;
+    }
+    synth_player_seek(&track->player, frame);
     track->frame = frame;
 }
 
 void soundtrack_render(soundtrack *track, float *stereo, int frames)
 {
-    memset(stereo, 0, (size_t)frames * 2 * sizeof *stereo);
+    if (!track->ready)
+        soundtrack_seek(track, 0);
+    synth_player_render(&track->player, stereo, frames);
     track->frame += frames;
 }

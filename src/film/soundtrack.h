@@ -4,18 +4,25 @@
  * callback, --wav and --capture all pull samples through it, so they all
  * hear exactly the same song at the same film time.
  *
- *     static soundtrack track;
- *     soundtrack_seek(&track, film_frame);      // exact, from any position
+ *     static soundtrack track;                   // ~600 KB: keep it static
+ *     soundtrack_seek(&track, film_frame);       // exact, from any position
  *     soundtrack_render(&track, stereo, 1024);   // interleaved L R floats
+ *
+ * Not thread-safe: the player seeks under the audio lock.
  */
 #ifndef MM_FILM_SOUNDTRACK_H
 #define MM_FILM_SOUNDTRACK_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
-#define SOUNDTRACK_SAMPLE_RATE 44100
+#include "synth/song.h"
+
+#define SOUNDTRACK_SAMPLE_RATE SYNTH_SAMPLE_RATE
 
 typedef struct soundtrack {
+    synth_player player;
+    bool ready;
     int64_t frame;          /* the next sample frame to render */
 } soundtrack;
 

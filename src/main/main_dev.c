@@ -7,6 +7,7 @@
 #include "dev/cli.h"
 #include "dev/contact_sheet.h"
 #include "dev/still.h"
+#include "dev/wav.h"
 #include "film/film.h"
 #include "film/player.h"
 #include "story/story.h"
@@ -56,6 +57,8 @@ int main(int argc, char **argv)
                                 .to_us = llround(options.to_seconds * 1e6)};
         return capture_run(&capture);
     }
+    case CLI_WAV:
+        return wav_render_song(options.wav_path, options.from_seconds, options.to_seconds) == 0 ? 0 : 1;
     case CLI_CONTACT_SHEET:
         return contact_sheet_render(options.contact_sheet_path);
     case CLI_PLAY:
@@ -65,6 +68,7 @@ int main(int argc, char **argv)
                         .width = options.width,
                         .height = options.height,
                         .start_us = llround(options.start_seconds * 1e6),
-                        .object = object};
+                        .object = object,
+                        .mute = options.mute};
     return player_run(&desc);
 }
