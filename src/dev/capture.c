@@ -97,7 +97,7 @@ static pid_t spawn_ffmpeg(const capture_desc *desc, const char *audio_path, cons
     size_t n = strlen(desc->path);
     int lossless = n > 4 && strcmp(desc->path + n - 4, ".mkv") == 0;
     /* The .part name hides the format from ffmpeg, so name it. */
-    char *const lossy[] = {"-c:v", "libx264", "-preset", "medium", "-crf", "18", "-pix_fmt", "yuv420p",
+    char *const lossy[] = {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p",
                            "-c:a", "aac", "-b:a", "192k", "-movflags", "+faststart", "-f", "mp4", 0};
     char *const exact[] = {"-c:v", "ffv1", "-pix_fmt", "bgr0", "-c:a", "flac", "-f", "matroska", 0};
     char *argv[64] = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-nostdin", "-y",

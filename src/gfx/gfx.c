@@ -185,12 +185,18 @@ void gfx_target_read(const gfx_target *target, uint8_t *rgba)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, target->framebuffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    /* GL's rows run bottom-up; read them so the buffer runs top-down like
-     * every image file format. */
+    /* One read (each read waits for the GPU), then the rows are swapped:
+     * GL's run bottom-up, every image file format's top-down. */
     size_t row_bytes = (size_t)target->width * 4;
-    for (int y = 0; y < target->height; y++)
-        glReadPixels(0, target->height - 1 - y, target->width, 1, GL_RGBA, GL_UNSIGNED_BYTE,
-                     rgba + (size_t)y * row_bytes);
+    glReadPixels(0, 0, target->width, target->height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    for (int y = 0; y < target->height / 2; y++) {
+        uint8_t *top = rgba + (size_t)y * row_bytes, *bottom = rgba + (size_t)(target->height - 1 - y) * row_bytes;
+        for (size_t i = 0; i < row_bytes; i++) {
+            uint8_t swap = top[i];
+            top[i] = bottom[i];
+            bottom[i] = swap;
+        }
+    }
     /* Blending leaves partial alpha in the framebuffer where text and
      * particles were drawn; a frame of the film is opaque everywhere. */
     for (size_t i = 3; i < row_bytes * (size_t)target->height; i += 4)

@@ -1,0 +1,48 @@
+/* bench_capture — how fast --capture films the intro on the current GL
+   (llvmpipe on a machine without a GPU): film seconds per wall-clock second
+   at 640x360 and 1280x720, H.264 as the party version, 30 fps, over the
+   same span of the journey, in one process. Skips (exit 0) without ffmpeg. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "dev/capture.h"
+
+#define SPAN_FROM_S 50.0
+#define SPAN_S 4.0
+
+static double seconds_now(void)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (double)now.tv_sec + (double)now.tv_nsec * 1e-9;
+}
+
+int main(void)
+{
+    if (system("command -v ffmpeg >/dev/null") != 0) {
+        puts("bench_capture: ffmpeg not installed, skipped");
+        return 0;
+    }
+    static const int sizes[2][2] = {{640, 360}, {1280, 720}};
+    char path[64];
+    snprintf(path, sizeof path, "/tmp/missing-mesh-bench-%d.mp4", (int)getpid());
+    printf("%-10s %12s %22s\n", "size", "wall s", "film s per wall s");
+    for (int i = 0; i < 2; i++) {
+        capture_desc desc = {.path = path,
+                             .width = sizes[i][0],
+                             .height = sizes[i][1],
+                             .fps = 30,
+                             .from_us = (int64_t)(SPAN_FROM_S * 1e6),
+                             .to_us = (int64_t)((SPAN_FROM_S + SPAN_S) * 1e6)};
+        double start = seconds_now();
+        int status = capture_run(&desc);
+        double wall = seconds_now() - start;
+        remove(path);
+        if (status != 0)
+            return 1;
+        printf("%4dx%-5d %12.2f %22.3f\n", sizes[i][0], sizes[i][1], wall, SPAN_S / wall);
+    }
+    return 0;
+}
