@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "film/camera.h"
 #include "gradients.h"
 #include "render/render.h"
 #include "shaders.h"
@@ -12,9 +13,7 @@
 
 /* Camera and light, with units. */
 #define FOG_DENSITY_PER_M 0.0022f
-#define CAMERA_ORBIT_RADIUS_M 14.0f
-#define CAMERA_ORBIT_RAD_S 0.12f
-#define CAMERA_HEIGHT_M 3.2f
+#define CAMERA_ORBIT_RAD_S 0.12f      /* the --object studio camera */
 #define CAMERA_FOV_Y_RAD 0.9f
 #define SUN_DIRECTION vec3_make(-0.45f, 0.45f, -0.80f)
 
@@ -238,13 +237,10 @@ void film_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, in
     const story_beat *beat = &story_beats[world->beat];
     float t = (float)((double)time_us * 1e-6);
     clear_to_black(width, height);
-    float orbit = t * CAMERA_ORBIT_RAD_S;
-    const terrain *ground = &film_land_get()->ground;
-    float eye_x = FILM_CLEARING_X + sinf(orbit) * CAMERA_ORBIT_RADIUS_M;
-    float eye_z = FILM_CLEARING_Z + cosf(orbit) * CAMERA_ORBIT_RADIUS_M;
+    camera_pose camera = camera_pose_at(t);
     render_frame frame = {
-        .eye = terrain_ground_point(ground, eye_x, eye_z, CAMERA_HEIGHT_M),
-        .target = terrain_ground_point(ground, FILM_CLEARING_X, FILM_CLEARING_Z, 1.6f),
+        .eye = camera.eye,
+        .target = camera.target,
         .fov_y = CAMERA_FOV_Y_RAD,
         .sun_direction = vec3_normalize(SUN_DIRECTION),
         .zenith = vec3_make(beat->sky_zenith[0], beat->sky_zenith[1], beat->sky_zenith[2]),

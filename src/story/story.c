@@ -35,3 +35,38 @@ story_beat_id story_beat_at(float seconds)
         beat++;
     return (story_beat_id)beat;
 }
+
+/* A first cut of the camera over the placeholder stage (the clearing at
+ * about x 84, z -4, the frozen pond west of it); the story issue frames the
+ * real shots. */
+const story_camera_key story_camera_keys[] = {
+    /* bar, cut, eye (x, above ground, z), target (x, above ground, z) */
+    /* prologue: the valley from high above, the plane circling */
+    {0, STORY_CUT, {-60, 140, 260}, {84, 30, -4}},
+    {6, 0, {10, 95, 170}, {84, 30, -4}},
+    /* flight: low and fast over the snow, dropping towards the clearing */
+    {6, STORY_CUT, {-320, 30, 240}, {-150, 15, 120}},
+    {9.5f, 0, {-150, 18, 110}, {0, 8, 30}},
+    {13, 0, {40, 3, 14}, {84, 1, -4}},
+    /* wilderness: standing in the snow, looking round */
+    {13, STORY_CUT, {70, 1.7f, 12}, {84, 1.5f, -4}},
+    {16, 0, {72, 1.7f, 10}, {110, 8, -40}},
+    {19, 0, {74, 1.7f, 8}, {40, 4, -30}},
+    /* journey: walking round the pond, past the stone and the bushes */
+    {19, STORY_CUT, {30, 1.8f, 40}, {50, 1.2f, -5}},
+    {25, 0, {50, 1.8f, 28}, {63, 1.0f, -6}},
+    {30, 0, {76, 1.8f, 18}, {90, 1.2f, 0}},
+    {34, 0, {86, 1.8f, 12}, {84, 1.5f, -4}},
+    /* missing-mesh: the placeholder where the chalet should be */
+    {34, STORY_CUT, {80, 1.6f, 6}, {84, 2.0f, -4}},
+    {41, 0, {90, 2.4f, 4}, {84, 2.0f, -4}},
+    /* memory: searching along the shore */
+    {41, STORY_CUT, {60, 2.0f, 25}, {40, 0.5f, -10}},
+    {47, 0, {45, 2.0f, 20}, {30, 0.5f, -20}},
+    /* fall, segfault, crash, credits: held on the clearing until their
+     * scenes exist */
+    {47, STORY_CUT, {84, 12, 30}, {84, 1, -4}},
+    {STORY_END_BAR, 0, {100, 20, 40}, {84, 1, -4}},
+};
+
+const int story_camera_key_count = sizeof story_camera_keys / sizeof story_camera_keys[0];

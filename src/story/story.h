@@ -53,6 +53,21 @@ typedef struct story_beat {
 extern const story_beat story_beats[BEAT_COUNT];
 extern const float story_end_seconds;
 
+/* The camera as keys in musical time. Within a shot the camera glides
+ * through its keys on a smooth curve; a key marked STORY_CUT starts a new
+ * shot (the one deliberate jump). Positions are map x and z in metres with
+ * y as metres above the ground there. */
+#define STORY_CUT 1
+typedef struct story_camera_key {
+    float bar;              /* film time in bars (fractions are beats) */
+    int cut;                /* STORY_CUT: a new shot starts here */
+    float eye[3];           /* x, height above ground, z */
+    float target[3];        /* x, height above ground, z */
+} story_camera_key;
+
+extern const story_camera_key story_camera_keys[];
+extern const int story_camera_key_count;
+
 static inline float story_beat_start_seconds(int beat)
 {
     return STORY_BAR_SECONDS(story_beats[beat].start_bar);

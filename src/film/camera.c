@@ -1,0 +1,69 @@
+#include "film/camera.h"
+
+#include "film/film.h"
+#include "story/story.h"
+
+static float key_seconds(int key)
+{
+    return STORY_BAR_SECONDS(story_camera_keys[key].bar);
+}
+
+/* A key's point on the map: x, z and a height above the ground there. */
+static vec3 key_point(const float xhz[3])
+{
+    return terrain_ground_point(&film_land_get()->ground, xhz[0], xhz[2], xhz[1]);
+}
+
+/* Tangent at key k of a shot [first, last]: the slope between its
+ * neighbours over their time apart (one-sided at the shot's ends). */
+static vec3 key_tangent(int k, int first, int last, int target)
+{
+    int before = k > first ? k - 1 : k, after = k < last ? k + 1 : k;
+    if (before == after)
+        return vec3_make(0, 0, 0);
+    vec3 a = key_point(target ? story_camera_keys[before].target : story_camera_keys[before].eye);
+    vec3 b = key_point(target ? story_camera_keys[after].target : story_camera_keys[after].eye);
+    return vec3_scale(vec3_sub(b, a), 1.0f / (key_seconds(after) - key_seconds(before)));
+}
+
+static vec3 hermite(vec3 p0, vec3 m0, vec3 p1, vec3 m1, float u, float span)
+{
+    float u2 = u * u, u3 = u2 * u;
+    float h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+    return vec3_add(vec3_add(vec3_scale(p0, h00), vec3_scale(m0, h10 * span)),
+                    vec3_add(vec3_scale(p1, h01), vec3_scale(m1, h11 * span)));
+}
+
+camera_pose camera_pose_at(float seconds)
+{
+    /* The shot: the last cut at or before t. */
+    int first = 0;
+    for (int k = 0; k < story_camera_key_count; k++)
+        if (story_camera_keys[k].cut && key_seconds(k) <= seconds)
+            first = k;
+    int last = first;
+    while (last + 1 < story_camera_key_count && !story_camera_keys[last + 1].cut)
+        last++;
+    /* The segment [k, k + 1] of the shot holding t (clamped to the ends). */
+    int k = first;
+    while (k + 1 < last && key_seconds(k + 1) <= seconds)
+        k++;
+    camera_pose pose = {.shot = first};
+    if (k == last) {
+        pose.eye = key_point(story_camera_keys[k].eye);
+        pose.target = key_point(story_camera_keys[k].target);
+        return pose;
+    }
+    float t0 = key_seconds(k), t1 = key_seconds(k + 1), span = t1 - t0;
+    float u = span > 0 ? (seconds - t0) / span : 0;
+    u = u < 0 ? 0 : u > 1 ? 1 : u;
+    const story_camera_key *a = &story_camera_keys[k], *b = &story_camera_keys[k + 1];
+    pose.eye = hermite(key_point(a->eye), key_tangent(k, first, last, 0), key_point(b->eye),
+                       key_tangent(k + 1, first, last, 0), u, span);
+    pose.target = hermite(key_point(a->target), key_tangent(k, first, last, 1), key_point(b->target),
+                          key_tangent(k + 1, first, last, 1), u, span);
+    float floor = terrain_height_at(&film_land_get()->ground, pose.eye.x, pose.eye.z) + CAMERA_MIN_CLEARANCE_M;
+    if (pose.eye.y < floor)
+        pose.eye.y = floor;
+    return pose;
+}
