@@ -2,6 +2,7 @@
    (llvmpipe on a machine without a GPU): film seconds per wall-clock second
    at 640x360 and 1280x720, H.264 as the party version, 30 fps, over the
    same span of the journey, in one process. Skips (exit 0) without ffmpeg. */
+#include "bench_util.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -11,13 +12,6 @@
 
 #define SPAN_FROM_S 50.0
 #define SPAN_S 4.0
-
-static double seconds_now(void)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + (double)now.tv_nsec * 1e-9;
-}
 
 int main(void)
 {
@@ -36,9 +30,9 @@ int main(void)
                              .fps = 30,
                              .from_us = (int64_t)(SPAN_FROM_S * 1e6),
                              .to_us = (int64_t)((SPAN_FROM_S + SPAN_S) * 1e6)};
-        double start = seconds_now();
+        double start = bench_seconds_now();
         int status = capture_run(&desc);
-        double wall = seconds_now() - start;
+        double wall = bench_seconds_now() - start;
         remove(path);
         if (status != 0)
             return 1;

@@ -4,6 +4,7 @@
    Prints one table row per grid: best-of-N milliseconds for noise_generate
    and for stb_perlin_fbm_noise3 (6 octaves, lacunarity 2, gain 0.5), the
    ratio ours/stb and the cost per element. Always exits 0. */
+#include "bench_util.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -23,13 +24,6 @@ typedef struct bench_grid {
     const char *name;
     noise_desc desc;
 } bench_grid;
-
-static double seconds_now(void)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + (double)now.tv_nsec * 1e-9;
-}
 
 /* Fills the same grid with stb fBm; returns a checksum so the work stays. */
 static float fill_with_stb_fbm(const noise_desc *desc, float *out)
@@ -66,13 +60,13 @@ int main(void)
         }
         double best_ours = 1e30, best_stb = 1e30;
         for (int rep = 0; rep < REPETITIONS; rep++) {
-            double start = seconds_now();
+            double start = bench_seconds_now();
             noise_generate(desc, values);
-            double ours = seconds_now() - start;
+            double ours = bench_seconds_now() - start;
             checksum += values[count / 2];
-            start = seconds_now();
+            start = bench_seconds_now();
             checksum += fill_with_stb_fbm(desc, values);
-            double stb = seconds_now() - start;
+            double stb = bench_seconds_now() - start;
             best_ours = ours < best_ours ? ours : best_ours;
             best_stb = stb < best_stb ? stb : best_stb;
         }

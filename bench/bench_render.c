@@ -4,6 +4,7 @@
        film times, in one process so the two sizes compare directly;
      - precalc time and triangle count of every object.
    Prints a table; exits 1 only if no GL context can be had. */
+#include "bench_util.h"
 #include <stdio.h>
 #include <time.h>
 
@@ -12,13 +13,6 @@
 
 #define WARMUP_FRAMES 2
 #define TIMED_FRAMES 12
-
-static double seconds_now(void)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + (double)now.tv_nsec * 1e-9;
-}
 
 static double frame_ms(const film_gpu *gpu, film_world *world, double film_seconds, int width, int height)
 {
@@ -30,11 +24,11 @@ static double frame_ms(const film_gpu *gpu, film_world *world, double film_secon
     for (int i = 0; i < WARMUP_FRAMES; i++)
         film_draw(gpu, world, t_us, width, height);
     glFinish();
-    double start = seconds_now();
+    double start = bench_seconds_now();
     for (int i = 0; i < TIMED_FRAMES; i++)
         film_draw(gpu, world, t_us, width, height);
     glFinish();
-    double elapsed = seconds_now() - start;
+    double elapsed = bench_seconds_now() - start;
     gfx_target_free(&target);
     return elapsed * 1e3 / TIMED_FRAMES;
 }
@@ -47,10 +41,10 @@ int main(void)
     }
     static film_gpu gpu;
     static film_world world;
-    double start = seconds_now();
+    double start = bench_seconds_now();
     film_gpu_init(&gpu, 0, 0);
     glFinish();
-    printf("precalc total: %.1f ms\n", (seconds_now() - start) * 1e3);
+    printf("precalc total: %.1f ms\n", (bench_seconds_now() - start) * 1e3);
     printf("%-22s %10s %12s\n", "object", "precalc", "triangles");
     for (int i = 0; i < FILM_OBJECT_COUNT; i++)
         printf("%-22s %7.2f ms %12d\n", film_object_name(i), gpu.build_seconds[i] * 1e3,

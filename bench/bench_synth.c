@@ -6,6 +6,7 @@
    times faster than real time, the time of a seek to the end (which
    renders silently from the last cut), and the bytes of the generated song
    arrays. Always exits 0. */
+#include "bench_util.h"
 #include <stdio.h>
 #include <time.h>
 
@@ -19,13 +20,6 @@ static synth_player player;
 static float chunk[2 * CALLBACK_FRAMES];
 static volatile float sink; /* keeps the rendering from being optimised away */
 
-static double seconds_now(void)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + (double)now.tv_nsec * 1e-9;
-}
-
 int main(void)
 {
     const song *s = &song_missing_mesh;
@@ -33,19 +27,19 @@ int main(void)
     const double song_seconds = (double)length / SYNTH_SAMPLE_RATE;
     double best = 1e30, best_seek = 1e30;
     for (int r = 0; r < REPETITIONS; r++) {
-        double start = seconds_now();
+        double start = bench_seconds_now();
         synth_player_init(&player, s);
         for (int64_t at = 0; at < length; at += CALLBACK_FRAMES) {
             int count = length - at < CALLBACK_FRAMES ? (int)(length - at) : CALLBACK_FRAMES;
             synth_player_render(&player, chunk, count);
             sink = chunk[0];
         }
-        double elapsed = seconds_now() - start;
+        double elapsed = bench_seconds_now() - start;
         best = elapsed < best ? elapsed : best;
 
-        start = seconds_now();
+        start = bench_seconds_now();
         synth_player_seek(&player, length - 1);
-        elapsed = seconds_now() - start;
+        elapsed = bench_seconds_now() - start;
         best_seek = elapsed < best_seek ? elapsed : best_seek;
     }
     printf("song: %.1f s, %d bars, %d tracks, %d instruments, %d patterns\n", song_seconds, s->bar_count,

@@ -4,6 +4,7 @@
    no GPU), plus the whole precalc (film_gpu_init) for reference.
 
    Best of REPETITIONS runs each. Exits 1 only if no GL context can be had. */
+#include "bench_util.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -13,13 +14,6 @@
 #include "sys/headless/offscreen.h"
 
 #define REPETITIONS 5
-
-static double seconds_now(void)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + (double)now.tv_nsec * 1e-9;
-}
 
 int main(void)
 {
@@ -35,14 +29,14 @@ int main(void)
         float *scratch = malloc(texture_scratch_bytes(desc));
         double best_generate = 1e9, best_upload = 1e9;
         for (int r = 0; r < REPETITIONS; r++) {
-            double t0 = seconds_now();
+            double t0 = bench_seconds_now();
             texture_generate(desc, texels, scratch);
-            double t1 = seconds_now();
+            double t1 = bench_seconds_now();
             const int *s = desc->noise.size;
             GLuint texture = desc->noise.dims == 3 ? gfx_texture_3d(s[0], s[1], s[2], texels)
                                                    : gfx_texture_2d(s[0], s[1], texels);
             glFinish();
-            double t2 = seconds_now();
+            double t2 = bench_seconds_now();
             glDeleteTextures(1, &texture);
             best_generate = t1 - t0 < best_generate ? t1 - t0 : best_generate;
             best_upload = t2 - t1 < best_upload ? t2 - t1 : best_upload;
@@ -65,10 +59,10 @@ int main(void)
     double best_precalc = 1e9;
     for (int r = 0; r < REPETITIONS; r++) {
         static film_gpu gpu;
-        double t0 = seconds_now();
+        double t0 = bench_seconds_now();
         film_gpu_init(&gpu, 0, 0);
         glFinish();
-        double t1 = seconds_now();
+        double t1 = bench_seconds_now();
         film_gpu_free(&gpu);
         best_precalc = t1 - t0 < best_precalc ? t1 - t0 : best_precalc;
     }

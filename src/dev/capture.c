@@ -18,7 +18,7 @@
 
 #include "film/film.h"
 #include "film/soundtrack.h"
-#include "sys/headless/offscreen.h"
+#include "dev/still.h"
 
 #define CAPTURE_AUDIO_CHUNK 4096
 #define CAPTURE_PROGRESS_INTERVAL_S 0.25
@@ -183,9 +183,9 @@ int capture_run(const capture_desc *desc)
 
     if (write_audio(audio_path, first_audio, audio_frames) != 0) {
         capture_fail("cannot write the soundtrack next to", desc->path);
-    } else if (!pixels || !offscreen_open() || !gl_load(offscreen_gl_proc) || !film_gpu_init(&gpu, 0, 0) ||
-               !gfx_target_create(&target, desc->width, desc->height)) {
-        capture_fail("no headless OpenGL 3.3 core context for capture", 0);
+    } else if (!still_open_film(&gpu)) {
+    } else if (!pixels || !gfx_target_create(&target, desc->width, desc->height)) {
+        capture_fail("cannot create an offscreen framebuffer of that size", 0);
     } else if ((ffmpeg = spawn_ffmpeg(desc, audio_path, part_path, &video_fd)) < 0) {
         capture_fail("cannot start ffmpeg", strerror(errno));
     } else {
@@ -230,7 +230,7 @@ int capture_run(const capture_desc *desc)
     free(pixels);
     if (target.framebuffer)
         gfx_target_free(&target);
-    offscreen_close();
+    still_close_film(&gpu);
     sigaction(SIGINT, &old_int, 0);
     sigaction(SIGTERM, &old_term, 0);
     sigaction(SIGPIPE, &old_pipe, 0);

@@ -11,9 +11,8 @@
 
 #include "film/film.h"
 #include "film/player.h"
-#include "stb_image_write.h"
+#include "dev/still.h"
 #include "story/story.h"
-#include "sys/headless/offscreen.h"
 
 #define CONTACT_SHEET_MAX_TILES 64
 #define CONTACT_SHEET_BACKGROUND 24
@@ -62,19 +61,14 @@ int contact_sheet_render(const char *png_path)
     int rows = (count + CONTACT_SHEET_COLUMNS - 1) / CONTACT_SHEET_COLUMNS;
     int width = CONTACT_SHEET_COLUMNS * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
     int height = rows * (CONTACT_SHEET_TILE_HEIGHT + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
-    if (!offscreen_open() || !gl_load(offscreen_gl_proc)) {
-        player_say("no headless OpenGL 3.3 core context (is Mesa's EGL installed?)");
-        offscreen_close();
-        return 1;
-    }
     static film_gpu gpu;
     static film_world world;
     gfx_target target;
     uint8_t *sheet = malloc((size_t)width * height * 4);
     uint8_t *tile_pixels = malloc((size_t)CONTACT_SHEET_TILE_WIDTH * CONTACT_SHEET_TILE_HEIGHT * 4);
     int status = 1;
-    if (!sheet || !tile_pixels || !film_gpu_init(&gpu, 0, 0) ||
-        !gfx_target_create(&target, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT)) {
+    if (!still_open_film(&gpu)) {
+    } else if (!sheet || !tile_pixels || !gfx_target_create(&target, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT)) {
         player_say("cannot prepare the contact sheet's renderer");
     } else {
         memset(sheet, CONTACT_SHEET_BACKGROUND, (size_t)width * height * 4);
@@ -94,19 +88,11 @@ int contact_sheet_render(const char *png_path)
                        tile_pixels + (size_t)y * CONTACT_SHEET_TILE_WIDTH * 4, CONTACT_SHEET_TILE_WIDTH * 4);
         }
         gfx_target_free(&target);
-        char temporary[4096];
-        snprintf(temporary, sizeof temporary, "%s.part", png_path);
-        if (stbi_write_png(temporary, width, height, 4, sheet, width * 4) && !rename(temporary, png_path)) {
-            status = 0;
-        } else {
-            remove(temporary);
-            fprintf(stderr, "missing-mesh: cannot write %s\n", png_path);
-        }
+        status = still_write_png(png_path, width, height, sheet);
     }
     free(sheet);
     free(tile_pixels);
-    film_gpu_free(&gpu);
-    offscreen_close();
+    still_close_film(&gpu);
     return status;
 }
 #endif
