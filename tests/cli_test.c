@@ -45,6 +45,7 @@ static void malformed_arguments_exit_2_with_a_message(void **state)
         {"--object no-such-thing", "no-such-thing"},
         {"--object list --timeline", "combined"},
         {"--wav song.mp3", "song.mp3"},
+        {"--lang de", "de"},
         {"--wav a.wav --fps 30", "--fps"},
         {"--wav a.wav --capture b.mp4", "combined"},
     };

@@ -27,6 +27,7 @@ const char cli_usage[] =
     "  --contact-sheet FILE.png  one labelled still per beat, tiled\n"
     "  --wav FILE.wav         write the soundtrack (or its --from/--to span) as 16-bit WAV\n"
     "  --mute                 play without sound\n"
+    "  --lang en|cs           the captions' language (default en)\n"
     "keys while playing: Esc quits, Space pauses, Left/Right seek 5 s, Down/Up seek 30 s, Home restarts\n";
 
 static bool parse_seconds(const char *text, double limit, double *out)
@@ -83,7 +84,7 @@ static bool parse_fps(const char *text, int *out)
 static bool takes_value(const char *arg)
 {
     static const char *const with_value[] = {"--size", "--start", "--still", "--out", "--object", "--capture",
-                                             "--fps", "--from", "--to", "--contact-sheet", "--wav"};
+                                             "--fps", "--from", "--to", "--contact-sheet", "--wav", "--lang"};
     for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
         if (!strcmp(arg, with_value[i]))
             return true;
@@ -138,6 +139,10 @@ cli_result cli_parse(int argc, char **argv, double film_seconds, cli_options *op
             if (!ends_with(value, ".wav"))
                 CLI_FAIL("--wav '%s': expected a file name ending in .wav", value);
             options->wav_path = value;
+        } else if (!strcmp(arg, "--lang")) {
+            if (strcmp(value, "en") && strcmp(value, "cs"))
+                CLI_FAIL("--lang '%s': expected en (English) or cs (Czech)", value);
+            options->language = value;
         } else if (!strcmp(arg, "--mute")) {
             options->mute = true;
         } else if (!strcmp(arg, "--contact-sheet")) {

@@ -49,6 +49,7 @@ typedef struct cli_options {
     const char *capture_path;
     const char *wav_path;
     bool mute;              /* play without opening the audio device */
+    const char *language;   /* --lang CODE: "en" or "cs"; 0 = English */
     const char *contact_sheet_path;
     int fps;                /* 0 = not given */
     double from_seconds, to_seconds;    /* capture span; to defaults to the end */

@@ -183,7 +183,7 @@ void film_gpu_free(film_gpu *gpu)
  * out before it ends. */
 static void draw_caption(const film_gpu *gpu, int beat, float t, gfx_viewport view)
 {
-    const char *line = narration_lines[beat];
+    const char *line = narration_line(beat);
     if (!line[0])
         return;
     float start = story_beat_start_seconds(beat);

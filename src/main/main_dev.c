@@ -10,6 +10,7 @@
 #include "dev/wav.h"
 #include "film/film.h"
 #include "film/player.h"
+#include "story/narration.h"
 #include "story/story.h"
 
 int main(int argc, char **argv)
@@ -21,6 +22,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "missing-mesh-dev: %s\n%s", error, cli_usage);
         return CLI_ERROR;
     }
+    if (options.language)
+        narration_set_language((narration_language)narration_language_from_code(options.language));
     int object = -1;
     if (options.object && options.action != CLI_OBJECT_LIST) {
         object = film_object_find(options.object);
