@@ -12,6 +12,7 @@ typedef struct pixel_counts {
     double bluish;      /* ice: blue clearly above red */
     double red;         /* the plane's livery */
     double magenta;     /* the missing-mesh checker */
+    double green;       /* the falling ones and zeros */
     double not_grey;    /* anything the studio background cannot be */
 } pixel_counts;
 
@@ -29,6 +30,7 @@ static pixel_counts count_pixels(const test_image *image)
             c.bluish += b > r + 14 && b > 110;
             c.red += r > 150 && g < 90 && b < 90;
             c.magenta += r > 120 && b > 120 && g < 70;
+            c.green += g > 150 && g > r + 50 && g > b + 40;
             int spread = (r > g ? r : g) > b ? (r > g ? r : g) : b;
             int low = (r < g ? r : g) < b ? (r < g ? r : g) : b;
             c.not_grey += spread - low > 16 || l < 70 || l > 180;
@@ -58,8 +60,9 @@ static pixel_counts render_object(const char *name, double seconds)
 
 static void check(const char *name, pixel_counts c)
 {
-    print_message("%-18s white %.3f dark %.3f bluish %.3f red %.3f magenta %.3f not-grey %.3f\n", name,
-                  SHARE(white), SHARE(dark), SHARE(bluish), SHARE(red), SHARE(magenta), SHARE(not_grey));
+    print_message("%-18s white %.3f dark %.3f bluish %.3f red %.3f magenta %.3f green %.3f not-grey %.3f\n", name,
+                  SHARE(white), SHARE(dark), SHARE(bluish), SHARE(red), SHARE(magenta), SHARE(green),
+                  SHARE(not_grey));
     if (!strcmp(name, "terrain")) {
         assert_true(SHARE(white) > 0.08);      /* snowfields */
         assert_true(SHARE(dark) > 0.03);       /* rock */
@@ -79,6 +82,17 @@ static void check(const char *name, pixel_counts c)
         assert_true(SHARE(white) > 0.002 || !strcmp(name, "propeller"));
         assert_true(SHARE(red) > 0.0005 || !strcmp(name, "propeller"));
         assert_true(SHARE(not_grey) > 0.002);
+    } else if (!strcmp(name, "snow")) {
+        assert_true(SHARE(white) > 0.002);     /* white flakes on the grey */
+        assert_true(SHARE(dark) < 0.001);
+    } else if (!strcmp(name, "flag")) {
+        assert_true(SHARE(red) > 0.003);       /* the red and gold banner */
+    } else if (!strcmp(name, "flag-pole")) {
+        assert_true(SHARE(not_grey) > 0.002);  /* a dark pole */
+        assert_true(SHARE(red) < 0.0005);
+    } else if (!strcmp(name, "binary-rain")) {
+        /* Phosphor-green digits: green well above red and blue. */
+        assert_true(SHARE(green) > 0.003);
     } else if (!strcmp(name, "missing-mesh-cube")) {
         assert_true(SHARE(magenta) > 0.03);    /* the garish placeholder */
         assert_true(SHARE(dark) > 0.03);       /* its black squares */

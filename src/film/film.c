@@ -16,6 +16,8 @@
 #define CAMERA_ORBIT_RAD_S 0.12f      /* the --object studio camera */
 #define CAMERA_FOV_Y_RAD 0.9f
 #define SUN_DIRECTION vec3_make(-0.45f, 0.45f, -0.80f)
+#define BLIZZARD_FOG_COLOR vec3_make(0.86f, 0.88f, 0.91f)
+#define BLIZZARD_FOG_FACTOR 14.0f
 
 /* Placeholder story events: each beat throws the cube, and every throw
  * books the next one. */
@@ -45,7 +47,18 @@ static void film_on_beat(void *context, int beat)
 {
     film_world *world = context;
     world->beat = beat;
+    film_objects_set_scene(world, story_beats[beat].setting);
     film_on_throw(context, beat);
+}
+
+static void film_on_blizzard(void *context, int value)
+{
+    ((film_world *)context)->blizzard_target = value ? 1.0f : 0.0f;
+}
+
+static int32_t bar_ms(float bar)
+{
+    return (int32_t)(STORY_BAR_SECONDS(bar) * 1000.0f + 0.5f);
 }
 
 static void film_on_throw(void *context, int beat)
@@ -65,14 +78,17 @@ static void film_world_reset(film_world *world)
     world->started = true;
     film_objects_reset(world);
     for (int beat = 0; beat < BEAT_COUNT; beat++)
-        calendar_add(&world->events, (int32_t)(story_beat_start_seconds(beat) * 1000.0f + 0.5f),
-                     film_on_beat, beat);
+        calendar_add(&world->events, bar_ms((float)story_beats[beat].start_bar), film_on_beat, beat);
+    for (int i = 0; i < story_event_count; i++)
+        if (story_events[i].kind == STORY_EVENT_BLIZZARD)
+            calendar_add(&world->events, bar_ms(story_events[i].bar), film_on_blizzard, story_events[i].value);
 }
 
 static void film_world_step(void *context, int64_t step_index)
 {
     film_world *world = context;
     calendar_run_due(&world->events, (int32_t)(step_index * MM_STEP_MS), world);
+    film_weather_step(world, CLOCK_DT_SECONDS);
     models_step(world->models, FILM_OBJECT_COUNT, CLOCK_DT_SECONDS, world);
 }
 
@@ -238,14 +254,18 @@ void film_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, in
     float t = (float)((double)time_us * 1e-6);
     clear_to_black(width, height);
     camera_pose camera = camera_pose_at(t);
+    /* A blizzard is a whiteout: thick fog the colour of driven snow. */
+    vec3 horizon = vec3_make(beat->sky_horizon[0], beat->sky_horizon[1], beat->sky_horizon[2]);
+    horizon = vec3_lerp(horizon, BLIZZARD_FOG_COLOR, world->blizzard);
     render_frame frame = {
         .eye = camera.eye,
         .target = camera.target,
         .fov_y = CAMERA_FOV_Y_RAD,
         .sun_direction = vec3_normalize(SUN_DIRECTION),
-        .zenith = vec3_make(beat->sky_zenith[0], beat->sky_zenith[1], beat->sky_zenith[2]),
-        .horizon = vec3_make(beat->sky_horizon[0], beat->sky_horizon[1], beat->sky_horizon[2]),
-        .fog_density = FOG_DENSITY_PER_M,
+        .zenith = vec3_lerp(vec3_make(beat->sky_zenith[0], beat->sky_zenith[1], beat->sky_zenith[2]), horizon,
+                            world->blizzard * 0.8f),
+        .horizon = horizon,
+        .fog_density = FOG_DENSITY_PER_M * (1 + BLIZZARD_FOG_FACTOR * world->blizzard),
         .sky = true,
         .viewport = gfx_letterbox(width, height),
     };

@@ -38,7 +38,11 @@ typedef enum film_object_id {
     FILM_OBJECT_PLANE,
     FILM_OBJECT_PROPELLER,
     FILM_OBJECT_CUBE,
+    FILM_OBJECT_FLAG_POLE,
+    FILM_OBJECT_FLAG,
+    FILM_OBJECT_BINARY_RAIN,
     FILM_OBJECT_ICE,            /* transparent: drawn after everything solid */
+    FILM_OBJECT_SNOW,           /* points, blended over everything */
     FILM_OBJECT_COUNT
 } film_object_id;
 
@@ -49,7 +53,10 @@ typedef enum film_object_id {
 
 /* The land every object stands on, generated once (CPU only): the terrain
  * and the ice in its hollows. */
+#include "scene/binary_rain.h"
+#include "scene/flag.h"
 #include "scene/ice.h"
+#include "scene/snow.h"
 #include "scene/terrain.h"
 typedef struct film_land {
     terrain ground;
@@ -83,6 +90,11 @@ typedef struct film_plane {
     float propeller_angle;  /* radians */
 } film_plane;
 
+#define FILM_RAIN_GLYPHS BINARY_RAIN_DEFAULT_COUNT
+
+/* Everything that changes while the film plays. The snow and the rain keep
+ * pointers to their own arrays here; film_world_advance sets them, so a
+ * world is self-contained wherever it lives. */
 typedef struct film_world {
     bool started;
     sim_clock clock;
@@ -91,6 +103,14 @@ typedef struct film_world {
     model models[FILM_OBJECT_COUNT];
     film_cube cube;
     film_plane plane;
+    snow_state snow;
+    snow_flake flakes[SNOW_BLIZZARD_COUNT];
+    binary_rain_state rain;
+    binary_rain_glyph rain_glyphs[FILM_RAIN_GLYPHS];
+    flag_state flag;
+    /* The weather: 0 calm snowfall .. 1 full blizzard, easing towards the
+     * target the story's events set. */
+    float blizzard, blizzard_target;
 } film_world;
 
 typedef struct film_gpu {
@@ -130,6 +150,13 @@ int64_t film_end_us(void);
 void film_objects_reset(film_world *world);
 /* Builds every object's mesh; progress runs from `from` to `to`. */
 void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, float from, float to);
+/* Switches the objects of a setting on and the others off (a story beat
+ * begins). */
+#include "story/story.h"
+void film_objects_set_scene(film_world *world, story_setting setting);
+/* Eases the weather one step towards its target: snow, wind, the flag. */
+void film_weather_step(film_world *world, float dt);
+
 /* Draws the objects that are on, through the renderer's current pass. */
 void film_objects_draw(const film_world *world, const scene_view *view);
 

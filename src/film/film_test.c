@@ -10,6 +10,19 @@
 #include "film/film.h"
 #include "story/story.h"
 
+/* Two worlds are compared as plain data. The snow and the rain point at
+ * their own arrays inside each world, so those pointers differ between
+ * worlds by construction; they are set equal before comparing. */
+static void assert_worlds_equal(const film_world *a, const film_world *b)
+{
+    static film_world left, right;
+    left = *a;
+    right = *b;
+    left.snow.flakes = right.snow.flakes = 0;
+    left.rain.glyphs = right.rain.glyphs = 0;
+    assert_memory_equal(&left, &right, sizeof left);
+}
+
 /* Plays the world from `from_us` to `to_us` the way the player does: one
  * advance per drawn frame, frames `frame_us` apart. */
 static void play(film_world *world, int64_t from_us, int64_t to_us, int64_t frame_us)
@@ -31,8 +44,8 @@ static void world_state_is_independent_of_frame_rate(void **state)
         play(&worlds[i], 0, target_us, frames_us[i]);
     }
     assert_int_equal(worlds[0].clock.steps, target_us / CLOCK_STEP_US);
-    assert_memory_equal(&worlds[0], &worlds[1], sizeof worlds[0]);
-    assert_memory_equal(&worlds[0], &worlds[2], sizeof worlds[0]);
+    assert_worlds_equal(&worlds[0], &worlds[1]);
+    assert_worlds_equal(&worlds[0], &worlds[2]);
     assert_int_equal(worlds[0].beat, story_beat_at(target_us * 1e-6f));
 }
 
@@ -43,8 +56,8 @@ static void starting_late_reaches_the_same_state(void **state)
     /* --start 85: the first frame is at 85 s. */
     play(&from_start, 85000000, 90000000, 16667);
     film_world_advance(&jumped, 90000000);
-    assert_memory_equal(&from_zero, &from_start, sizeof from_zero);
-    assert_memory_equal(&from_zero, &jumped, sizeof from_zero);
+    assert_worlds_equal(&from_zero, &from_start);
+    assert_worlds_equal(&from_zero, &jumped);
 }
 
 static void seeking_back_equals_a_fresh_start(void **state)
@@ -53,7 +66,33 @@ static void seeking_back_equals_a_fresh_start(void **state)
     play(&seeked, 0, 60000000, 20000);
     film_world_advance(&seeked, 12345678);
     film_world_advance(&fresh, 12345678);
-    assert_memory_equal(&seeked, &fresh, sizeof fresh);
+    assert_worlds_equal(&seeked, &fresh);
+}
+
+static void snow_and_flag_take_part_in_the_comparison(void **state)
+{
+    /* A world a single step apart differs in the snow and the cloth, so
+     * the comparisons above would see a simulation that went astray. */
+    static film_world a, b;
+    film_world_advance(&a, 40000000);
+    film_world_advance(&b, 40000000 + CLOCK_STEP_US);
+    assert_memory_not_equal(a.flakes, b.flakes, sizeof a.flakes);
+    assert_memory_not_equal(a.flag.position, b.flag.position, sizeof a.flag.position);
+}
+
+static void blizzard_blows_up_and_dies_down_on_its_bars(void **state)
+{
+    static film_world world;
+    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(25) * 1e6));
+    float calm = world.blizzard;
+    int calm_flakes = world.snow.active;
+    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(28) * 1e6));
+    assert_true(calm == 0);
+    assert_true(world.blizzard == 1);
+    assert_true(world.snow.active > calm_flakes * 2);
+    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(33) * 1e6));
+    assert_true(world.blizzard == 0);
+    assert_int_equal(world.snow.active, calm_flakes);
 }
 
 static void world_moves_between_distant_times(void **state)
@@ -88,6 +127,8 @@ int main(void)
         cmocka_unit_test(starting_late_reaches_the_same_state),
         cmocka_unit_test(seeking_back_equals_a_fresh_start),
         cmocka_unit_test(world_moves_between_distant_times),
+        cmocka_unit_test(snow_and_flag_take_part_in_the_comparison),
+        cmocka_unit_test(blizzard_blows_up_and_dies_down_on_its_bars),
         cmocka_unit_test(beats_start_on_their_table_times),
     };
     return cmocka_run_group_tests(tests, 0, 0);

@@ -14,8 +14,10 @@
 #include <time.h>
 #endif
 
+#include "film/camera.h"
 #include "render/render.h"
 #include "scene/bush.h"
+#include "text/font.h"
 #include "scene/grass.h"
 #include "scene/plane.h"
 #include "scene/stone.h"
@@ -49,6 +51,25 @@
 #define PLANE_TURN_RAD_S 0.18f
 #define PLANE_BANK_RAD 0.35f
 #define PROPELLER_RAD_S 60.0f
+
+/* Snowfall in a box that moves with the camera (SPEC 3.9). */
+#define SNOW_SEED 11
+#define SNOW_FLAKE_MIN_M 0.03f
+#define SNOW_FLAKE_MAX_M 0.07f
+#define SNOW_BOUNDS_HALF_M 30.0f
+
+/* The falling ones and zeros: glyphs of the font standing in the box. */
+#define RAIN_SEED 7
+#define RAIN_GLYPH_HEIGHT_M 0.6f
+#define RAIN_FALL_SPEED_M_S 12.0f
+
+/* The flag on its pole at the edge of the clearing. */
+#define FLAG_X 96.0f
+#define FLAG_Z (-16.0f)
+#define FLAG_POLE_HEIGHT_M 4.5f
+#define FLAG_POLE_RADIUS_M 0.04f
+#define FLAG_POLE_SIDES 8
+#define FLAG_SEED 5
 
 /* The missing-model cube. */
 #define CUBE_HALF_SIZE_M 1.0f
@@ -313,6 +334,161 @@ static void propeller_step(model *m, float dt, void *context)
 static const model_class plane_class = {"plane", plane_reset, plane_step, plane_draw, 0};
 static const model_class propeller_class = {"propeller", 0, propeller_step, propeller_draw, 0};
 
+/* ------------------------------------------------------------ snow */
+
+static float step_seconds(const film_world *world)
+{
+    return (float)(world->clock.steps * MM_STEP_MS) * 0.001f;
+}
+
+static void snow_reset_model(model *m, void *context)
+{
+    film_world *world = context;
+    vec3 eye = camera_pose_at(0).eye;
+    /* Flakes a little larger than life so they read at 640x360 too. */
+    const snow_desc desc = {.seed = SNOW_SEED, .centre = eye, .size_min = SNOW_FLAKE_MIN_M, .size_max = SNOW_FLAKE_MAX_M};
+    snow_init(&world->snow, &desc, world->flakes, SNOW_BLIZZARD_COUNT);
+    snow_set_active(&world->snow, SNOW_DEFAULT_COUNT);
+    model_place(m, eye);
+}
+
+static void snow_step_model(model *m, float dt, void *context)
+{
+    film_world *world = context;
+    /* The box follows the camera: the camera is a function of film time,
+     * so the snow stays deterministic. */
+    vec3 eye = camera_pose_at(step_seconds(world)).eye;
+    snow_step(&world->snow, dt, eye);
+    model_place(m, eye);
+}
+
+static void snow_draw(const model *m, const scene_view *view)
+{
+    const snow_state *snow = &world_of(view)->snow;
+    const float white[4] = {0.97f, 0.98f, 1.0f, 0.9f};
+    render_points(snow->flakes, sizeof(snow_flake), snow->active, white);
+}
+
+static const model_class snow_class = {"snow", snow_reset_model, snow_step_model, snow_draw, 0};
+
+/* ------------------------------------------------------------ ones and zeros */
+
+static void rain_reset(model *m, void *context)
+{
+    film_world *world = context;
+    const binary_rain_desc desc = {.seed = RAIN_SEED, .stream_speed = RAIN_FALL_SPEED_M_S};
+    binary_rain_init(&world->rain, &desc, world->rain_glyphs, FILM_RAIN_GLYPHS);
+    model_place(m, camera_pose_at(0).eye);
+}
+
+static void rain_step(model *m, float dt, void *context)
+{
+    film_world *world = context;
+    binary_rain_step(&world->rain, dt);
+    /* The box is centred on the falling narrator: the camera. */
+    model_place(m, camera_pose_at(step_seconds(world)).eye);
+}
+
+static void rain_draw(const model *m, const scene_view *view)
+{
+    static render_glyph glyphs[FILM_RAIN_GLYPHS];
+    const binary_rain_state *rain = &world_of(view)->rain;
+    int digits[2] = {font_glyph_index('0'), font_glyph_index('1')};
+    for (int i = 0; i < rain->count; i++) {
+        const binary_rain_glyph *g = &rain->glyphs[i];
+        glyphs[i] = (render_glyph){vec3_add(m->position, g->position), g->angle, RAIN_GLYPH_HEIGHT_M,
+                                   digits[g->digit]};
+    }
+    const float phosphor[4] = {0.55f, 1.0f, 0.6f, 1};
+    render_glyphs(glyphs, rain->count, phosphor);
+}
+
+static const model_class rain_class = {"binary-rain", rain_reset, rain_step, rain_draw, 0};
+
+/* ------------------------------------------------------------ flag */
+
+static const flag_desc film_flag_desc = {.preset = FLAG_PRESET_WINDY, .seed = FLAG_SEED};
+
+/* The cloth's vertices with their uv; positions and normals are rewritten
+ * from the simulation every frame. */
+static gfx_vertex flag_vertices[FLAG_MAX_CELLS];
+static int flag_vertex_count;
+
+static void build_flag(geometry *g)
+{
+    static flag_state rest;
+    flag_init(&rest, &film_flag_desc);
+    int first = g->vertex_count;
+    flag_build_geometry(&rest, g);
+    if (!g->overflow && g->vertices) {
+        flag_vertex_count = g->vertex_count - first;
+        memcpy(flag_vertices, g->vertices + first, sizeof *flag_vertices * (size_t)flag_vertex_count);
+    }
+}
+
+static void build_flag_pole(geometry *g)
+{
+    const float grey[4] = {0.32f, 0.32f, 0.34f, 1};
+    uint32_t first = (uint32_t)g->vertex_count;
+    for (int i = 0; i <= FLAG_POLE_SIDES; i++) {
+        float a = (float)i * (2 * MM_PI / FLAG_POLE_SIDES);
+        vec3 n = vec3_make(cosf(a), 0, sinf(a));
+        /* Model space of the flag: the top of the pole is the origin. */
+        geometry_vertex(g, vec3_make(n.x * FLAG_POLE_RADIUS_M, -FLAG_POLE_HEIGHT_M - 0.3f, n.z * FLAG_POLE_RADIUS_M),
+                        n, grey);
+        geometry_vertex(g, vec3_make(n.x * FLAG_POLE_RADIUS_M, 0.12f, n.z * FLAG_POLE_RADIUS_M), n, grey);
+    }
+    for (uint32_t i = 0; i < FLAG_POLE_SIDES; i++) {
+        uint32_t a = first + 2 * i;
+        geometry_triangle(g, a, a + 1, a + 3);
+        geometry_triangle(g, a, a + 3, a + 2);
+    }
+}
+
+static void flag_place(model *m)
+{
+    model_place(m, vec3_make(FLAG_X, ground_height(FLAG_X, FLAG_Z) + FLAG_POLE_HEIGHT_M, FLAG_Z));
+}
+
+static void flag_reset_model(model *m, void *context)
+{
+    film_world *world = context;
+    flag_init(&world->flag, &film_flag_desc);
+    flag_place(m);
+}
+
+static void flag_step_model(model *m, float dt, void *context)
+{
+    flag_step(&((film_world *)context)->flag, dt);
+}
+
+static void flag_draw(const model *m, const scene_view *view)
+{
+    const film_gpu *gpu = assets_of(view);
+    flag_update_vertices(&world_of(view)->flag, flag_vertices);
+    gfx_mesh_update_vertices(&gpu->meshes[FILM_OBJECT_FLAG], flag_vertices, flag_vertex_count);
+    const render_material cloth = {
+        .tint = {1, 1, 1, 1},
+        .double_sided = true,
+        .surface_texture = gpu->textures[FILM_TEXTURE_FLAG],
+    };
+    lit_draw(m, view, FILM_OBJECT_FLAG, &cloth);
+}
+
+static void flag_pole_draw(const model *m, const scene_view *view)
+{
+    const render_material metal = {.tint = {1, 1, 1, 1}};
+    lit_draw(m, view, FILM_OBJECT_FLAG_POLE, &metal);
+}
+
+static void flag_pole_reset(model *m, void *context)
+{
+    flag_place(m);
+}
+
+static const model_class flag_class = {"flag", flag_reset_model, flag_step_model, flag_draw, 0};
+static const model_class flag_pole_class = {"flag-pole", flag_pole_reset, 0, flag_pole_draw, 0};
+
 /* ------------------------------------------------------------ cube */
 
 /* The "missing model" look every game engine has: a magenta and black
@@ -430,6 +606,14 @@ static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
     [FILM_OBJECT_CUBE] = {&cube_class, build_cube,
                           {{-CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M},
                            {CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M}}},
+    [FILM_OBJECT_FLAG_POLE] = {&flag_pole_class, build_flag_pole,
+                               {{-0.2f, -FLAG_POLE_HEIGHT_M - 0.4f, -0.2f}, {0.2f, 0.2f, 0.2f}}},
+    /* The cloth reaches 1.5 m out and can swing round the pole. */
+    [FILM_OBJECT_FLAG] = {&flag_class, build_flag, {{-1.8f, -1.8f, -1.8f}, {1.8f, 0.3f, 1.8f}}},
+    [FILM_OBJECT_BINARY_RAIN] = {&rain_class, 0, {{-8, -16, -8}, {8, 16, 8}}},
+    [FILM_OBJECT_SNOW] = {&snow_class, 0,
+                          {{-SNOW_BOUNDS_HALF_M, -SNOW_BOUNDS_HALF_M, -SNOW_BOUNDS_HALF_M},
+                           {SNOW_BOUNDS_HALF_M, SNOW_BOUNDS_HALF_M, SNOW_BOUNDS_HALF_M}}},
     [FILM_OBJECT_ICE] = {&ice_class, build_ice, {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
                          /* The pond by the clearing. */
                          {{3, -2, -36}, {69, 2, 24}}},
@@ -450,6 +634,8 @@ void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, fl
         struct timespec start, end;
         clock_gettime(CLOCK_MONOTONIC, &start);
 #endif
+        if (!film_objects[i].build)
+            continue;
         /* A dry run counts the geometry; the second run fills it. */
         geometry count = geometry_make(0, 0, 0, 0);
         film_objects[i].build(&count);
@@ -466,6 +652,37 @@ void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, fl
 #endif
         if (progress)
             progress(from + (to - from) * (float)(i + 1) / FILM_OBJECT_COUNT, user);
+    }
+}
+
+void film_objects_set_scene(film_world *world, story_setting setting)
+{
+    bool outdoor = setting == STORY_OUTDOOR;
+    for (int i = 0; i < FILM_OBJECT_COUNT; i++) {
+        bool on = i == FILM_OBJECT_BINARY_RAIN ? !outdoor : outdoor;
+        world->models[i].draw_enabled = on;
+        world->models[i].step_enabled = on;
+    }
+}
+
+#define BLIZZARD_EASE_S 2.5f        /* how long the weather takes to turn */
+#define BLIZZARD_WIND_M_S vec3_make(9.0f, 0, 4.0f)
+#define BLIZZARD_GUST_M_S 5.0f
+
+void film_weather_step(film_world *world, float dt)
+{
+    float before = world->blizzard, step = dt / BLIZZARD_EASE_S;
+    float gap = world->blizzard_target - world->blizzard;
+    world->blizzard += gap > step ? step : gap < -step ? -step : gap;
+    if (world->blizzard == before)
+        return;
+    float level = world->blizzard;
+    snow_set_active(&world->snow, SNOW_DEFAULT_COUNT + (int)((SNOW_BLIZZARD_COUNT - SNOW_DEFAULT_COUNT) * level));
+    snow_set_wind(&world->snow, vec3_scale(BLIZZARD_WIND_M_S, level), BLIZZARD_GUST_M_S * level);
+    /* The flag switches to its storm set as the wind passes half way. */
+    if ((before < 0.5f) != (level < 0.5f)) {
+        flag_params params = flag_preset_params(level < 0.5f ? FLAG_PRESET_WINDY : FLAG_PRESET_STORM);
+        flag_set_params(&world->flag, &params);
     }
 }
 

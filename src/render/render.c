@@ -8,7 +8,6 @@
 #define RENDER_SHADOW_DEPTH_M 600.0f   /* sun-space depth range of the map */
 #define RENDER_NEAR_M 0.1f
 #define RENDER_FAR_M 6000.0f
-#define RENDER_MAX_POINTS 8192
 
 /* One glyph quad: two triangles of position + atlas uv. */
 #define RENDER_FLOATS_PER_GLYPH (6 * 5)
@@ -305,7 +304,7 @@ void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material 
     }
 }
 
-void render_points(const float *points_xyzw, int count, const float rgba[4])
+void render_points(const void *points, int stride, int count, const float rgba[4])
 {
     if (render.pass != RENDER_PASS_COLOR || count <= 0)
         return;
@@ -324,7 +323,8 @@ void render_points(const float *points_xyzw, int count, const float rgba[4])
     glUniform1f(glGetUniformLocation(p, "u_pixels_per_metre_at_1m"), pixels_per_metre);
     glBindVertexArray(render.points_vertex_array);
     glBindBuffer(GL_ARRAY_BUFFER, render.points_buffer);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * 4 * sizeof(float)), points_xyzw, GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)count * stride, points, GL_STREAM_DRAW);
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, 0);
     glEnable(GL_PROGRAM_POINT_SIZE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

@@ -25,6 +25,7 @@
 /* Side of the square sun depth map, and the ground it covers. */
 #define RENDER_SHADOW_MAP_SIZE 2048
 #define RENDER_SHADOW_EXTENT_M 160.0f
+#define RENDER_MAX_POINTS 16384
 
 typedef enum render_pass {
     RENDER_PASS_SHADOW,
@@ -71,9 +72,10 @@ mat4 render_view_projection(void);
 
 void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material *material);
 
-/* Points: xyz position and w = size in metres, `count` of them, one colour;
- * drawn in the colour pass only, blended, no depth writes. */
-void render_points(const float *points_xyzw, int count, const float rgba[4]);
+/* Points: each starts with four floats, xyz position and w = size in
+ * metres, `stride` bytes apart; one colour; drawn in the colour pass only,
+ * blended, no depth writes (the snow). */
+void render_points(const void *points, int stride, int count, const float rgba[4]);
 
 /* Glyphs of the bitmap font standing in the world, each a quad turned
  * about y (the falling ones and zeros, signs). Emissive and alpha-tested;

@@ -41,8 +41,15 @@ typedef enum story_beat_id {
 #define STORY_LABELS(id, title)
 #endif
 
+/* Where a beat happens: which set of objects is on, which sky. */
+typedef enum story_setting {
+    STORY_OUTDOOR,          /* the mountains: land, snow, the objects on it */
+    STORY_VOID,             /* black space: the ones and zeros, nothing else */
+} story_setting;
+
 typedef struct story_beat {
     int start_bar;
+    story_setting setting;
 #if MM_DEV
     const char *id;     /* stable name for tools and tests: "journey" */
     const char *title;  /* one line for --timeline */
@@ -67,6 +74,21 @@ typedef struct story_camera_key {
 
 extern const story_camera_key story_camera_keys[];
 extern const int story_camera_key_count;
+
+/* Things that happen at a moment of the story, in musical time, besides
+ * the beats themselves: the journey's mishaps, changes of weather. */
+typedef enum story_event_kind {
+    STORY_EVENT_BLIZZARD,   /* value 1: a blizzard blows up; 0: it dies down */
+} story_event_kind;
+
+typedef struct story_event {
+    float bar;
+    story_event_kind kind;
+    int value;
+} story_event;
+
+extern const story_event story_events[];
+extern const int story_event_count;
 
 static inline float story_beat_start_seconds(int beat)
 {
