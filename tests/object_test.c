@@ -93,6 +93,8 @@ static void check(const char *name, pixel_counts c)
     } else if (!strcmp(name, "binary-rain")) {
         /* Phosphor-green digits: green well above red and blue. */
         assert_true(SHARE(green) > 0.003);
+    } else if (!strcmp(name, "digit-two")) {
+        assert_true(SHARE(white) > 0.005);     /* a huge bone-white 2 */
     } else if (!strcmp(name, "missing-mesh-cube")) {
         assert_true(SHARE(magenta) > 0.03);    /* the garish placeholder */
         assert_true(SHARE(dark) > 0.03);       /* its black squares */

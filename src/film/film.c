@@ -1,6 +1,7 @@
 #include "film/film.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,11 +20,6 @@
 #define BLIZZARD_FOG_COLOR vec3_make(0.86f, 0.88f, 0.91f)
 #define BLIZZARD_FOG_FACTOR 14.0f
 
-/* Placeholder story events: each beat throws the cube, and every throw
- * books the next one. */
-#define CUBE_THROW_SPEED_M_S 7.0f
-#define CUBE_THROW_SPIN_RAD_S 4.0f
-#define CUBE_REPEAT_THROW_MS 3500
 
 #define ROCK_TEXTURE_SIDE 64        /* texels per side of the 3-D texture (thesis: 64) */
 #define ROCK_TEXTURE_SEED 0x524f434bu
@@ -35,20 +31,20 @@
 #define FLAG_TEXTURE_SEED 0x464c4147u
 
 #define CAPTION_FADE_S 0.8f
+#define BLUE_SCREEN_COLUMNS 56      /* characters across the blue screen */
+#define BLUE_SCREEN_LINES_PER_S 12.0f
+#define SEGFAULT_TITLE_DELAY_S 2.4f /* a bar after the landing */
+#define CREDITS_HOLD_S 3.0f         /* THE END stays still this long */
 #define CAPTION_BOTTOM_MARGIN 0.08f /* of the picture height */
 
 /* ------------------------------------------------------------ simulation */
 
-static void film_on_throw(void *context, int argument);
-
-/* A beat begins: remember it, throw the cube, and book the next throw.
- * The action adds an event, as SPEC 3.13 allows. */
+/* A beat begins: remember it and switch its setting's objects on. */
 static void film_on_beat(void *context, int beat)
 {
     film_world *world = context;
     world->beat = beat;
     film_objects_set_scene(world, story_beats[beat].setting);
-    film_on_throw(context, beat);
 }
 
 static void film_on_blizzard(void *context, int value)
@@ -61,16 +57,6 @@ static int32_t bar_ms(float bar)
     return (int32_t)(STORY_BAR_SECONDS(bar) * 1000.0f + 0.5f);
 }
 
-static void film_on_throw(void *context, int beat)
-{
-    film_world *world = context;
-    if (beat != world->beat)
-        return;
-    world->cube.velocity_y = CUBE_THROW_SPEED_M_S;
-    world->cube.spin = CUBE_THROW_SPIN_RAD_S * (beat % 2 ? -1.0f : 1.0f);
-    int32_t now_ms = (int32_t)(world->clock.steps * MM_STEP_MS);
-    calendar_add(&world->events, now_ms + CUBE_REPEAT_THROW_MS, film_on_throw, beat);
-}
 
 static void film_world_reset(film_world *world)
 {
@@ -248,6 +234,78 @@ static void draw_world(const film_gpu *gpu, const film_world *world, const rende
     render_end();
 }
 
+/* Lines of text in the picture, `scale` font pixels each, from (x, y). */
+static void draw_lines(const film_gpu *gpu, const char *const *lines, int count, float x, float y, float scale,
+                       int align, const float rgba[4], gfx_viewport view)
+{
+    glViewport(view.x, view.y, view.width, view.height);
+    for (int i = 0; i < count; i++, y += FONT_LINE_ADVANCE * scale)
+        if (lines[i][0] && y > -FONT_LINE_ADVANCE * scale && y < view.height)
+            text_draw(&gpu->text, lines[i], x, y, scale, align, rgba, view.width, view.height);
+}
+
+static void fill_picture(gfx_viewport view, float r, float g, float b)
+{
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(view.x, view.y, view.width, view.height);
+    glClearColor(r, g, b, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+/* The fake system crash: the blue of a stop screen, its text typed out a
+ * line at a time, then a dump of "physical memory" counting up. */
+static void draw_blue_screen(const film_gpu *gpu, float seconds_in, gfx_viewport view)
+{
+    fill_picture(view, 0.0f, 0.0f, 0.667f);
+    float scale = (float)(view.width / (BLUE_SCREEN_COLUMNS * FONT_CELL_W));
+    scale = scale < 1 ? 1 : scale;
+    int shown = (int)(seconds_in * BLUE_SCREEN_LINES_PER_S) + 1;
+    shown = shown < story_crash_line_count ? shown : story_crash_line_count;
+    const float white[4] = {1, 1, 1, 1};
+    float x = view.width * 0.04f, y = view.height * 0.06f;
+    draw_lines(gpu, story_crash_lines, shown, x, y, scale, FONT_ALIGN_LEFT, white, view);
+    if (shown < story_crash_line_count)
+        return;
+    char dump[64];
+    int percent = (int)((seconds_in - story_crash_line_count / BLUE_SCREEN_LINES_PER_S) * 35.0f);
+    snprintf(dump, sizeof dump, "DUMPING PHYSICAL MEMORY TO DISK: %d", percent > 100 ? 100 : percent);
+    const char *line = dump;
+    draw_lines(gpu, &line, 1, x, y + (story_crash_line_count + 1) * FONT_LINE_ADVANCE * scale, scale,
+               FONT_ALIGN_LEFT, white, view);
+}
+
+/* Credits rise from the bottom of a black picture and stop with the last
+ * line, THE END, in the middle for the closing seconds. */
+static void draw_credits(const film_gpu *gpu, float seconds_in, float length, gfx_viewport view)
+{
+    fill_picture(view, 0, 0, 0);
+    float scale = (float)text_caption_scale(view.height), advance = FONT_LINE_ADVANCE * scale;
+    /* The title line is twice as tall as the others. */
+    float block = (float)(story_credits_line_count + 1) * advance;
+    float stop = view.height * 0.5f - block + advance * 0.5f;
+    float progress = seconds_in / (length - CREDITS_HOLD_S);
+    progress = progress > 1 ? 1 : progress;
+    float y = view.height + (stop - view.height) * progress;
+    const float ink[4] = {0.92f, 0.94f, 1.0f, 1};
+    draw_lines(gpu, story_credits_lines, 1, view.width * 0.5f, y, scale * 2, FONT_ALIGN_CENTER_X, ink, view);
+    draw_lines(gpu, story_credits_lines + 1, story_credits_line_count - 1, view.width * 0.5f, y + 2 * advance, scale,
+               FONT_ALIGN_CENTER_X, ink, view);
+}
+
+/* Where the fall ends: SEGMENTATION FAULT over the digit. */
+static void draw_segfault(const film_gpu *gpu, float seconds_in, gfx_viewport view)
+{
+    if (seconds_in < SEGFAULT_TITLE_DELAY_S)
+        return;
+    float scale = (float)text_caption_scale(view.height) * 2;
+    const float red[4] = {1.0f, 0.2f, 0.15f, 1};
+    const char *const lines[] = {"SEGMENTATION FAULT", "(CORE DUMPED)"};
+    draw_lines(gpu, lines, 1, view.width * 0.5f, view.height * 0.2f, scale, FONT_ALIGN_CENTER_X, red, view);
+    draw_lines(gpu, lines + 1, 1, view.width * 0.5f, view.height * 0.2f + FONT_LINE_ADVANCE * scale * 1.2f,
+               scale * 0.5f, FONT_ALIGN_CENTER_X, red, view);
+}
+
 void film_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, int width, int height)
 {
     const story_beat *beat = &story_beats[world->beat];
@@ -269,7 +327,21 @@ void film_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, in
         .sky = true,
         .viewport = gfx_letterbox(width, height),
     };
-    draw_world(gpu, world, &frame, t);
+    float start = story_beat_start_seconds(world->beat);
+    float end = world->beat + 1 < BEAT_COUNT ? story_beat_start_seconds(world->beat + 1) : story_end_seconds;
+    switch (beat->setting) {
+    case STORY_SCREEN:
+        draw_blue_screen(gpu, t - start, frame.viewport);
+        return;
+    case STORY_CREDITS:
+        draw_credits(gpu, t - start, end - start, frame.viewport);
+        break;
+    default:
+        draw_world(gpu, world, &frame, t);
+        if (beat->setting == STORY_LANDING)
+            draw_segfault(gpu, t - start, frame.viewport);
+        break;
+    }
     draw_caption(gpu, world->beat, t, frame.viewport);
 }
 

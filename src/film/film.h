@@ -41,6 +41,7 @@ typedef enum film_object_id {
     FILM_OBJECT_FLAG_POLE,
     FILM_OBJECT_FLAG,
     FILM_OBJECT_BINARY_RAIN,
+    FILM_OBJECT_DIGIT_TWO,      /* where the fall ends: the digit 2 */
     FILM_OBJECT_ICE,            /* transparent: drawn after everything solid */
     FILM_OBJECT_SNOW,           /* points, blended over everything */
     FILM_OBJECT_COUNT
@@ -77,12 +78,6 @@ extern const texture_desc film_textures[FILM_TEXTURE_COUNT];
 extern const char *const film_texture_names[FILM_TEXTURE_COUNT];
 #endif
 
-/* The placeholder subject: the engine's missing-model cube, thrown up by
- * calendar events and falling back under gravity. */
-typedef struct film_cube {
-    float velocity_y;
-    float spin;
-} film_cube;
 
 /* The plane circles overhead until the story flies it. */
 typedef struct film_plane {
@@ -101,7 +96,6 @@ typedef struct film_world {
     calendar events;
     int beat;
     model models[FILM_OBJECT_COUNT];
-    film_cube cube;
     film_plane plane;
     snow_state snow;
     snow_flake flakes[SNOW_BLIZZARD_COUNT];

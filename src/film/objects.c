@@ -72,11 +72,8 @@
 #define FLAG_SEED 5
 
 /* The missing-model cube. */
-#define CUBE_HALF_SIZE_M 1.0f
+#define CUBE_HALF_SIZE_M 2.5f     /* chalet-sized: 5 m a side */
 #define CUBE_CHECKER_CELLS 4
-#define GRAVITY_M_S2 9.81f
-#define CUBE_RESTITUTION 0.55f
-#define CUBE_SPIN_DAMPING_PER_S 0.6f
 
 static const film_gpu *assets_of(const scene_view *view)
 {
@@ -405,6 +402,27 @@ static void rain_draw(const model *m, const scene_view *view)
 
 static const model_class rain_class = {"binary-rain", rain_reset, rain_step, rain_draw, 0};
 
+/* ------------------------------------------------------------ the digit 2 */
+
+#define DIGIT_TWO_HEIGHT_M 24.0f
+
+static void digit_two_reset(model *m, void *context)
+{
+    /* Where the held camera of the last shots looks: the clearing. */
+    model_place(m, vec3_make(FILM_CLEARING_X, ground_height(FILM_CLEARING_X, FILM_CLEARING_Z) + DIGIT_TWO_HEIGHT_M * 0.5f,
+                             FILM_CLEARING_Z));
+}
+
+static void digit_two_draw(const model *m, const scene_view *view)
+{
+    float yaw = atan2f(view->camera.x - m->position.x, view->camera.z - m->position.z);
+    mat4 placement = mat4_placement(m->position, yaw, 0, 1);
+    const float bone[4] = {0.95f, 0.95f, 0.9f, 1};
+    render_text("2", &placement, DIGIT_TWO_HEIGHT_M, bone);
+}
+
+static const model_class digit_two_class = {"digit-two", digit_two_reset, 0, digit_two_draw, 0};
+
 /* ------------------------------------------------------------ flag */
 
 static const flag_desc film_flag_desc = {.preset = FLAG_PRESET_WINDY, .seed = FLAG_SEED};
@@ -532,30 +550,18 @@ static float cube_floor(void)
     return ground_height(FILM_CLEARING_X, FILM_CLEARING_Z) + CUBE_HALF_SIZE_M;
 }
 
+/* Where the chalet should stand, the engine's placeholder stands instead:
+ * still, square to the world, a little sunk into the snow. */
 static void cube_reset(model *m, void *context)
 {
-    film_world *world = context;
-    world->cube = (film_cube){0};
-    model_place(m, vec3_make(FILM_CLEARING_X, cube_floor(), FILM_CLEARING_Z));
-}
-
-static void cube_step(model *m, float dt, void *context)
-{
-    film_cube *cube = &((film_world *)context)->cube;
-    cube->velocity_y -= GRAVITY_M_S2 * dt;
-    m->position.y += cube->velocity_y * dt;
-    if (m->position.y < cube_floor()) {
-        m->position.y = cube_floor();
-        cube->velocity_y = -cube->velocity_y * CUBE_RESTITUTION;
-    }
-    m->yaw += cube->spin * dt;
-    m->pitch = m->yaw * 0.3f;
-    cube->spin -= cube->spin * CUBE_SPIN_DAMPING_PER_S * dt;
+    model_place(m, vec3_make(FILM_CLEARING_X, cube_floor() - 0.2f, FILM_CLEARING_Z));
 }
 
 static void cube_draw(const model *m, const scene_view *view)
 {
-    const render_material material = {.tint = {1, 1, 1, 1}};
+    /* Unlit, as an engine draws its error material: full-bright magenta
+     * whatever the sun does. */
+    const render_material material = {.tint = {1, 1, 1, 1}, .unlit = true};
     mat4 placement = model_matrix(m);
     render_mesh(&assets_of(view)->meshes[FILM_OBJECT_CUBE], &placement, &material);
     /* The engine's label floats above the placeholder, turned to face
@@ -564,10 +570,10 @@ static void cube_draw(const model *m, const scene_view *view)
     float yaw = atan2f(view->camera.x - above.x, view->camera.z - above.z);
     mat4 label = mat4_placement(above, yaw, 0, 1);
     const float white[4] = {1, 1, 1, 1};
-    render_text("CHALET: MISSING MESH", &label, 0.35f, white);
+    render_text("CHALET: MISSING MESH", &label, 0.6f, white);
 }
 
-static const model_class cube_class = {"missing-mesh-cube", cube_reset, cube_step, cube_draw, 0};
+static const model_class cube_class = {"missing-mesh-cube", cube_reset, 0, cube_draw, 0};
 
 /* ------------------------------------------------------------ the table */
 
@@ -611,6 +617,9 @@ static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
     /* The cloth reaches 1.5 m out and can swing round the pole. */
     [FILM_OBJECT_FLAG] = {&flag_class, build_flag, {{-1.8f, -1.8f, -1.8f}, {1.8f, 0.3f, 1.8f}}},
     [FILM_OBJECT_BINARY_RAIN] = {&rain_class, 0, {{-8, -16, -8}, {8, 16, 8}}},
+    [FILM_OBJECT_DIGIT_TWO] = {&digit_two_class, 0,
+                               {{-DIGIT_TWO_HEIGHT_M / 2, -DIGIT_TWO_HEIGHT_M / 2, -DIGIT_TWO_HEIGHT_M / 2},
+                                {DIGIT_TWO_HEIGHT_M / 2, DIGIT_TWO_HEIGHT_M / 2, DIGIT_TWO_HEIGHT_M / 2}}},
     [FILM_OBJECT_SNOW] = {&snow_class, 0,
                           {{-SNOW_BOUNDS_HALF_M, -SNOW_BOUNDS_HALF_M, -SNOW_BOUNDS_HALF_M},
                            {SNOW_BOUNDS_HALF_M, SNOW_BOUNDS_HALF_M, SNOW_BOUNDS_HALF_M}}},
@@ -657,12 +666,19 @@ void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, fl
 
 void film_objects_set_scene(film_world *world, story_setting setting)
 {
-    bool outdoor = setting == STORY_OUTDOOR;
     for (int i = 0; i < FILM_OBJECT_COUNT; i++) {
-        bool on = i == FILM_OBJECT_BINARY_RAIN ? !outdoor : outdoor;
+        bool on;
+        if (i == FILM_OBJECT_BINARY_RAIN)
+            on = setting == STORY_VOID || setting == STORY_LANDING;
+        else if (i == FILM_OBJECT_DIGIT_TWO)
+            on = setting == STORY_LANDING;
+        else
+            on = setting == STORY_OUTDOOR;
         world->models[i].draw_enabled = on;
         world->models[i].step_enabled = on;
     }
+    /* On the landing the glyphs stop streaming past: the fall is over. */
+    binary_rain_set_stream(&world->rain, setting == STORY_LANDING ? 0 : RAIN_FALL_SPEED_M_S);
 }
 
 #define BLIZZARD_EASE_S 2.5f        /* how long the weather takes to turn */

@@ -3,7 +3,8 @@
  * English, in capitals: the font (SPEC 3.5) has no lowercase, and the build
  * runs font2c --check over this file, so a character the font lacks stops
  * the build instead of drawing a blank. A line holds at most 40 characters
- * so a caption fits a 640x360 screen at the caption scale. This is the first draft of the
+ * so a caption fits a 640x360 screen at the caption scale. The crash and
+ * the credits speak for themselves: their captions are empty. This is the first draft of the
  * script; the story issue times it line by line and adds Czech.
  */
 "MY PLANE'S ENGINE FAILED.\nI HAD TO JUMP.",
@@ -15,4 +16,4 @@
 "ONES AND ZEROS. NOTHING ELSE.",
 "I LANDED ON A TWO.",
 "",
-"MISSING MESH. THE END.",
+"",

@@ -5,7 +5,7 @@
 const story_beat story_beats[BEAT_COUNT] = {
     /* bar, setting, id, title, sky zenith, sky horizon */
     {0, STORY_OUTDOOR, STORY_LABELS("prologue", "The engine fails and the narrator bails out")
-     {0.10f, 0.14f, 0.30f}, {0.55f, 0.45f, 0.45f}},
+     {0.18f, 0.32f, 0.66f}, {0.80f, 0.82f, 0.88f}},
     {6, STORY_OUTDOOR, STORY_LABELS("flight", "A flight low over the mountains, ending in the fall")
      {0.16f, 0.30f, 0.62f}, {0.78f, 0.84f, 0.90f}},
     {13, STORY_OUTDOOR, STORY_LABELS("wilderness", "Alone in the snowy wilderness: find the chalet")
@@ -18,11 +18,11 @@ const story_beat story_beats[BEAT_COUNT] = {
      {0.12f, 0.16f, 0.30f}, {0.50f, 0.52f, 0.60f}},
     {47, STORY_VOID, STORY_LABELS("fall", "A fall through black space full of ones and zeros")
      {0.0f, 0.0f, 0.0f}, {0.02f, 0.03f, 0.02f}},
-    {53, STORY_VOID, STORY_LABELS("segfault", "Landing on the digit 2: SEGMENTATION FAULT")
+    {53, STORY_LANDING, STORY_LABELS("segfault", "Landing on the digit 2: SEGMENTATION FAULT")
      {0.0f, 0.0f, 0.0f}, {0.10f, 0.02f, 0.02f}},
-    {56, STORY_VOID, STORY_LABELS("crash", "A fake system crash: the blue screen")
+    {56, STORY_SCREEN, STORY_LABELS("crash", "A fake system crash: the blue screen")
      {0.0f, 0.0f, 0.67f}, {0.0f, 0.0f, 0.67f}},
-    {60, STORY_VOID, STORY_LABELS("credits", "Closing credits. The end")
+    {60, STORY_CREDITS, STORY_LABELS("credits", "Closing credits. The end")
      {0.02f, 0.02f, 0.04f}, {0.08f, 0.08f, 0.12f}},
 };
 
@@ -42,8 +42,8 @@ story_beat_id story_beat_at(float seconds)
 const story_camera_key story_camera_keys[] = {
     /* bar, cut, eye (x, above ground, z), target (x, above ground, z) */
     /* prologue: the valley from high above, the plane circling */
-    {0, STORY_CUT, {-60, 140, 260}, {84, 30, -4}},
-    {6, 0, {10, 95, 170}, {84, 30, -4}},
+    {0, STORY_CUT, {-60, 55, 260}, {84, 45, -4}},
+    {6, 0, {10, 45, 170}, {84, 40, -4}},
     /* flight: low and fast over the snow, dropping towards the clearing */
     {6, STORY_CUT, {-320, 30, 240}, {-150, 15, 120}},
     {9.5f, 0, {-150, 18, 110}, {0, 8, 30}},
@@ -55,11 +55,11 @@ const story_camera_key story_camera_keys[] = {
     /* journey: walking round the pond, past the stone and the bushes */
     {19, STORY_CUT, {30, 1.8f, 40}, {50, 1.2f, -5}},
     {25, 0, {50, 1.8f, 28}, {63, 1.0f, -6}},
-    {30, 0, {76, 1.8f, 18}, {90, 1.2f, 0}},
-    {34, 0, {86, 1.8f, 12}, {84, 1.5f, -4}},
+    {30, 0, {70, 1.8f, 24}, {90, 1.2f, 0}},
+    {34, 0, {78, 1.8f, 20}, {84, 2.0f, -4}},
     /* missing-mesh: the placeholder where the chalet should be */
-    {34, STORY_CUT, {80, 1.6f, 6}, {84, 2.0f, -4}},
-    {41, 0, {90, 2.4f, 4}, {84, 2.0f, -4}},
+    {34, STORY_CUT, {76, 1.7f, 18}, {84, 2.5f, -4}},
+    {41, 0, {94, 2.2f, 14}, {84, 2.5f, -4}},
     /* memory: searching along the shore */
     {41, STORY_CUT, {60, 2.0f, 25}, {40, 0.5f, -10}},
     {47, 0, {45, 2.0f, 20}, {30, 0.5f, -20}},

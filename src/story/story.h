@@ -45,6 +45,9 @@ typedef enum story_beat_id {
 typedef enum story_setting {
     STORY_OUTDOOR,          /* the mountains: land, snow, the objects on it */
     STORY_VOID,             /* black space: the ones and zeros, nothing else */
+    STORY_LANDING,          /* black space and the digit 2: SEGMENTATION FAULT */
+    STORY_SCREEN,           /* the fake system crash: a full blue screen */
+    STORY_CREDITS,          /* black, the credits scrolling up */
 } story_setting;
 
 typedef struct story_beat {
@@ -89,6 +92,12 @@ typedef struct story_event {
 
 extern const story_event story_events[];
 extern const int story_event_count;
+
+/* The words of the blue screen and of the credits (story/screens_text.h). */
+extern const char *const story_crash_lines[];
+extern const int story_crash_line_count;
+extern const char *const story_credits_lines[];
+extern const int story_credits_line_count;
 
 static inline float story_beat_start_seconds(int beat)
 {
