@@ -50,7 +50,12 @@ int main(void)
         printf("%-22s %7.2f ms %12d\n", film_object_name(i), gpu.build_seconds[i] * 1e3,
                gpu.meshes[i].index_count / 3);
 
-    static const double times[] = {20.0, 60.0, 100.0};
+    film_world_advance(&world, (int64_t)(60.0 * 1e6));
+    printf("particles at 60 s: %d snowflakes drawn (up to %d in the blizzard), %d glyphs in the fall, "
+           "flag %dx%d cells\n", world.snow.active, SNOW_BLIZZARD_COUNT, world.rain.count, world.flag.columns,
+           world.flag.rows);
+
+    static const double times[] = {20.0, 60.0, 100.0, 120.0};
     printf("\n%-10s %14s %14s %8s\n", "film time", "1280x720 ms", "640x360 ms", "ratio");
     for (size_t i = 0; i < sizeof times / sizeof times[0]; i++) {
         double large = frame_ms(&gpu, &world, times[i], 1280, 720);
