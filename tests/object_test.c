@@ -93,6 +93,9 @@ static void check(const char *name, pixel_counts c)
     } else if (!strcmp(name, "binary-rain")) {
         /* Phosphor-green digits: green well above red and blue. */
         assert_true(SHARE(green) > 0.003);
+    } else if (!strcmp(name, "memory-marker")) {
+        assert_true(SHARE(dark) > 0.02);       /* a square of black nothing */
+        assert_true(SHARE(green) > 0.0005);    /* fenced by garbage bytes */
     } else if (!strcmp(name, "digit-two")) {
         assert_true(SHARE(white) > 0.005);     /* a huge bone-white 2 */
     } else if (!strcmp(name, "missing-mesh-cube")) {

@@ -402,6 +402,56 @@ static void rain_draw(const model *m, const scene_view *view)
 
 static const model_class rain_class = {"binary-rain", rain_reset, rain_step, rain_draw, 0};
 
+/* ------------------------------------------------------------ the memory marker */
+
+/* A square of nothing in the snow, fenced by garbage bytes, with the
+ * engine's label: where the narrator steps out of the world. */
+#define MEMORY_X 28.0f
+#define MEMORY_Z 34.0f
+#define MEMORY_HALF_M 2.0f
+#define MEMORY_LABEL_HEIGHT_M 0.5f
+
+static void build_memory_marker(geometry *g)
+{
+    /* Flat on the ground, a few centimetres up so the snow cannot show
+     * through; unlit black: uninitialised memory has no colour. */
+    const float black[4] = {0, 0, 0, 1};
+    const float h = 0.06f;
+    uint32_t a = geometry_vertex(g, vec3_make(-MEMORY_HALF_M, h, -MEMORY_HALF_M), vec3_make(0, 1, 0), black);
+    uint32_t b = geometry_vertex(g, vec3_make(MEMORY_HALF_M, h, -MEMORY_HALF_M), vec3_make(0, 1, 0), black);
+    uint32_t c = geometry_vertex(g, vec3_make(MEMORY_HALF_M, h, MEMORY_HALF_M), vec3_make(0, 1, 0), black);
+    uint32_t d = geometry_vertex(g, vec3_make(-MEMORY_HALF_M, h, MEMORY_HALF_M), vec3_make(0, 1, 0), black);
+    geometry_triangle(g, a, d, c);
+    geometry_triangle(g, a, c, b);
+}
+
+static void memory_marker_reset(model *m, void *context)
+{
+    model_place(m, vec3_make(MEMORY_X, ground_height(MEMORY_X, MEMORY_Z), MEMORY_Z));
+}
+
+static void memory_marker_draw(const model *m, const scene_view *view)
+{
+    const render_material void_black = {.tint = {1, 1, 1, 1}, .unlit = true, .no_shadow = true, .double_sided = true};
+    lit_draw(m, view, FILM_OBJECT_MEMORY_MARKER, &void_black);
+    /* Bytes of garbage standing along the four edges, and the label. */
+    static const char *const garbage[4] = {"CD CD CD CD CD CD", "BA AD F0 0D 00 00", "DE AD BE EF CD CD",
+                                           "00 00 CC CC CC CC"};
+    const float green[4] = {0.55f, 1.0f, 0.6f, 1}, white[4] = {1, 1, 1, 1};
+    for (int side = 0; side < 4; side++) {
+        float yaw = (float)side * (MM_PI * 0.5f);
+        vec3 edge = vec3_make(sinf(yaw) * MEMORY_HALF_M, 0.25f, cosf(yaw) * MEMORY_HALF_M);
+        mat4 placement = mat4_placement(vec3_add(m->position, edge), yaw, 0, 1);
+        render_text(garbage[side], &placement, 0.3f, green);
+    }
+    vec3 above = vec3_add(m->position, vec3_make(0, 2.2f, 0));
+    float yaw = atan2f(view->camera.x - above.x, view->camera.z - above.z);
+    mat4 label = mat4_placement(above, yaw, 0, 1);
+    render_text("UNINITIALIZED MEMORY", &label, MEMORY_LABEL_HEIGHT_M, white);
+}
+
+static const model_class memory_marker_class = {"memory-marker", memory_marker_reset, 0, memory_marker_draw, 0};
+
 /* ------------------------------------------------------------ the digit 2 */
 
 #define DIGIT_TWO_HEIGHT_M 24.0f
@@ -617,6 +667,8 @@ static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
     /* The cloth reaches 1.5 m out and can swing round the pole. */
     [FILM_OBJECT_FLAG] = {&flag_class, build_flag, {{-1.8f, -1.8f, -1.8f}, {1.8f, 0.3f, 1.8f}}},
     [FILM_OBJECT_BINARY_RAIN] = {&rain_class, 0, {{-8, -16, -8}, {8, 16, 8}}},
+    [FILM_OBJECT_MEMORY_MARKER] = {&memory_marker_class, build_memory_marker,
+                                   {{-MEMORY_HALF_M - 1, 0, -MEMORY_HALF_M - 1}, {MEMORY_HALF_M + 1, 2.8f, MEMORY_HALF_M + 1}}},
     [FILM_OBJECT_DIGIT_TWO] = {&digit_two_class, 0,
                                {{-DIGIT_TWO_HEIGHT_M / 2, -DIGIT_TWO_HEIGHT_M / 2, -DIGIT_TWO_HEIGHT_M / 2},
                                 {DIGIT_TWO_HEIGHT_M / 2, DIGIT_TWO_HEIGHT_M / 2, DIGIT_TWO_HEIGHT_M / 2}}},

@@ -60,9 +60,11 @@ const story_camera_key story_camera_keys[] = {
     /* missing-mesh: the placeholder where the chalet should be */
     {34, STORY_CUT, {76, 1.7f, 18}, {84, 2.5f, -4}},
     {41, 0, {94, 2.2f, 14}, {84, 2.5f, -4}},
-    /* memory: searching along the shore */
-    {41, STORY_CUT, {60, 2.0f, 25}, {40, 0.5f, -10}},
-    {47, 0, {45, 2.0f, 20}, {30, 0.5f, -20}},
+    /* memory: searching along the shore, finding the marked spot and
+     * stepping into it as the bar of the fall comes */
+    {41, STORY_CUT, {60, 2.0f, 18}, {40, 0.5f, -10}},
+    {44, 0, {48, 2.0f, 36}, {28, 0.8f, 34}},
+    {47, 0, {29, 0.9f, 34.5f}, {28, -2.0f, 33}},
     /* fall, segfault, crash, credits: held on the clearing until their
      * scenes exist */
     {47, STORY_CUT, {84, 12, 30}, {84, 1, -4}},
