@@ -96,6 +96,9 @@ static void check(const char *name, pixel_counts c)
     } else if (!strcmp(name, "memory-marker")) {
         assert_true(SHARE(dark) > 0.02);       /* a square of black nothing */
         assert_true(SHARE(green) > 0.0005);    /* fenced by garbage bytes */
+    } else if (!strcmp(name, "smoke")) {
+        assert_true(SHARE(dark) > 0.001);      /* a trail of sooty puffs */
+        assert_true(SHARE(red) < 0.0005);
     } else if (!strcmp(name, "digit-two")) {
         assert_true(SHARE(white) > 0.005);     /* a huge bone-white 2 */
     } else if (!strcmp(name, "missing-mesh-cube")) {
@@ -115,7 +118,8 @@ static void every_object_shows_its_own_colours(void **state)
     strcpy(names, list.out);
     int count = 0;
     for (char *name = strtok(names, "\n"); name; name = strtok(0, "\n"), count++)
-        check(name, render_object(name, 5));
+        /* The engine fails at bar 2: by 8 s the smoke has a trail. */
+        check(name, render_object(name, strcmp(name, "smoke") ? 5 : 8));
     assert_true(count >= 8);
 }
 

@@ -62,6 +62,22 @@ static void release_plays_a_short_film_to_the_end_under_dash(void **state)
     assert_int_equal(entries_in(unpack_dir()), 0);
 }
 
+static void release_plays_the_whole_film_and_ends_by_itself(void **state)
+{
+    /* Every beat, every setting, the real length: no shortening. */
+    static test_run length;
+    test_run_command(&length, "%s/missing-mesh-dev --timeline | tail -n 1", test_build_dir());
+    double film_seconds = atof(length.out);
+    assert_true(film_seconds > 120 && film_seconds < 240);
+    test_run_command(&run, XVFB " " STUB_ENV " SDL_AUDIODRIVER=dummy dash %s", unpack_dir(), release_path());
+    if (run.status != 0)
+        print_error("status %d: %s\n", run.status, run.err);
+    assert_int_equal(run.status, 0);
+    assert_true(run.seconds >= film_seconds);
+    assert_true(run.seconds < film_seconds + 60);
+    assert_int_equal(entries_in(unpack_dir()), 0);
+}
+
 static void release_without_an_audio_device_plays_silently(void **state)
 {
     test_run_command(&run, XVFB " " STUB_ENV " MM_FILM_END=1 SDL_AUDIODRIVER=no-such-driver dash %s", unpack_dir(),
@@ -115,6 +131,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(packed_release_fits_in_64_kib),
         cmocka_unit_test(release_plays_a_short_film_to_the_end_under_dash),
+        cmocka_unit_test(release_plays_the_whole_film_and_ends_by_itself),
         cmocka_unit_test(release_without_an_audio_device_plays_silently),
         cmocka_unit_test(release_without_a_display_says_so_and_fails),
         cmocka_unit_test(sigterm_quits_the_release_at_once),

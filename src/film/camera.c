@@ -8,9 +8,15 @@ static float key_seconds(int key)
     return STORY_BAR_SECONDS(story_camera_keys[key].bar);
 }
 
-/* A key's point on the map: x, z and a height above the ground there. */
+/* Whether the shot starting at key `first` flies with the plane. */
+static int camera_follow;
+
+/* A key's point: on the map, x, z and a height above the ground there; in
+ * a shot that follows the plane, a point in the plane's own space. */
 static vec3 key_point(const float xhz[3])
 {
+    if (camera_follow)
+        return vec3_make(xhz[0], xhz[1], xhz[2]);
     return terrain_ground_point(&film_land_get()->ground, xhz[0], xhz[2], xhz[1]);
 }
 
@@ -24,6 +30,17 @@ static vec3 key_tangent(int k, int first, int last, int target)
     vec3 a = key_point(target ? story_camera_keys[before].target : story_camera_keys[before].eye);
     vec3 b = key_point(target ? story_camera_keys[after].target : story_camera_keys[after].eye);
     return vec3_scale(vec3_sub(b, a), 1.0f / (key_seconds(after) - key_seconds(before)));
+}
+
+/* A shot that follows the plane is carried along by the plane's pose. */
+static camera_pose camera_in_world(camera_pose pose, float seconds)
+{
+    if (!camera_follow)
+        return pose;
+    mat4 plane = film_plane_matrix_at(seconds);
+    pose.eye = mat4_transform_point(&plane, pose.eye);
+    pose.target = mat4_transform_point(&plane, pose.target);
+    return pose;
 }
 
 static vec3 hermite(vec3 p0, vec3 m0, vec3 p1, vec3 m1, float u, float span)
@@ -49,10 +66,11 @@ camera_pose camera_pose_at(float seconds)
     while (k + 1 < last && key_seconds(k + 1) <= seconds)
         k++;
     camera_pose pose = {.shot = first};
+    camera_follow = story_camera_keys[first].cut & STORY_FOLLOW_PLANE;
     if (k == last) {
         pose.eye = key_point(story_camera_keys[k].eye);
         pose.target = key_point(story_camera_keys[k].target);
-        return pose;
+        return camera_in_world(pose, seconds);
     }
     float t0 = key_seconds(k), t1 = key_seconds(k + 1), span = t1 - t0;
     float u = span > 0 ? (seconds - t0) / span : 0;
@@ -62,6 +80,7 @@ camera_pose camera_pose_at(float seconds)
                        key_tangent(k + 1, first, last, 0), u, span);
     pose.target = hermite(key_point(a->target), key_tangent(k, first, last, 1), key_point(b->target),
                           key_tangent(k + 1, first, last, 1), u, span);
+    pose = camera_in_world(pose, seconds);
     float floor = terrain_height_at(&film_land_get()->ground, pose.eye.x, pose.eye.z) + CAMERA_MIN_CLEARANCE_M;
     if (pose.eye.y < floor)
         pose.eye.y = floor;

@@ -5,7 +5,8 @@
  * from the neighbouring keys and their times, so position and velocity are
  * continuous; a cut is the only jump. Heights in the keys are above the
  * ground, resolved on the film's terrain; the curve is kept above the
- * ground between keys too.
+ * ground between keys too. A shot marked STORY_FOLLOW_PLANE is keyed in
+ * the plane's own space and flies with it.
  *
  *     camera_pose pose = camera_pose_at(t_seconds);
  */

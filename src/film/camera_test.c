@@ -15,7 +15,7 @@
 static void camera_keys_run_forward_and_start_with_a_cut(void **state)
 {
     assert_true(story_camera_key_count >= 2);
-    assert_int_equal(story_camera_keys[0].cut, STORY_CUT);
+    assert_true(story_camera_keys[0].cut & STORY_CUT);
     assert_true(story_camera_keys[0].bar == 0);
     for (int k = 1; k < story_camera_key_count; k++) {
         assert_true(story_camera_keys[k].bar >= story_camera_keys[k - 1].bar);

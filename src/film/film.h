@@ -37,6 +37,7 @@ typedef enum film_object_id {
     FILM_OBJECT_STONE,
     FILM_OBJECT_PLANE,
     FILM_OBJECT_PROPELLER,
+    FILM_OBJECT_SMOKE,          /* the failing engine's trail */
     FILM_OBJECT_CUBE,
     FILM_OBJECT_MEMORY_MARKER,  /* the spot marked UNINITIALIZED MEMORY */
     FILM_OBJECT_FLAG_POLE,
@@ -58,6 +59,7 @@ typedef enum film_object_id {
 #include "scene/binary_rain.h"
 #include "scene/flag.h"
 #include "scene/ice.h"
+#include "scene/smoke.h"
 #include "scene/snow.h"
 #include "scene/terrain.h"
 typedef struct film_land {
@@ -80,11 +82,6 @@ extern const char *const film_texture_names[FILM_TEXTURE_COUNT];
 #endif
 
 
-/* The plane circles overhead until the story flies it. */
-typedef struct film_plane {
-    float heading;          /* radians */
-    float propeller_angle;  /* radians */
-} film_plane;
 
 #define FILM_RAIN_GLYPHS BINARY_RAIN_DEFAULT_COUNT
 
@@ -97,7 +94,7 @@ typedef struct film_world {
     calendar events;
     int beat;
     model models[FILM_OBJECT_COUNT];
-    film_plane plane;
+    smoke_state smoke;
     snow_state snow;
     snow_flake flakes[SNOW_BLIZZARD_COUNT];
     binary_rain_state rain;
@@ -149,6 +146,9 @@ void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, fl
  * begins). */
 #include "story/story.h"
 void film_objects_set_scene(film_world *world, story_setting setting);
+/* The plane's placement at film time t (it flies a fixed circle). */
+mat4 film_plane_matrix_at(float seconds);
+
 /* Eases the weather one step towards its target: snow, wind, the flag. */
 void film_weather_step(film_world *world, float dt);
 

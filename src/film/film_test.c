@@ -102,8 +102,8 @@ static void world_moves_between_distant_times(void **state)
     film_world_advance(&early, 31000000);
     film_world_advance(&late, 32000000);
     assert_int_not_equal(early.clock.steps, late.clock.steps);
-    assert_true(memcmp(&early.models[FILM_OBJECT_PLANE].position, &late.models[FILM_OBJECT_PLANE].position,
-                       sizeof(vec3)) != 0);
+    assert_true(memcmp(early.flag.position, late.flag.position, sizeof early.flag.position) != 0);
+    assert_true(memcmp(early.flakes, late.flakes, sizeof early.flakes) != 0);
 }
 
 static void beats_start_on_their_table_times(void **state)

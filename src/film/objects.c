@@ -20,6 +20,7 @@
 #include "text/font.h"
 #include "scene/grass.h"
 #include "scene/plane.h"
+#include "scene/smoke.h"
 #include "scene/stone.h"
 #include "story/story.h"
 
@@ -51,6 +52,9 @@
 #define PLANE_TURN_RAD_S 0.18f
 #define PLANE_BANK_RAD 0.35f
 #define PROPELLER_RAD_S 60.0f
+#define PROPELLER_WIND_DOWN_S 1.5f /* the dead engine's propeller stops */
+#define ENGINE_FAILS_BAR 2.0f
+#define SMOKE_SEED 13
 
 /* Snowfall in a box that moves with the camera (SPEC 3.9). */
 #define SNOW_SEED 11
@@ -83,6 +87,12 @@ static const film_gpu *assets_of(const scene_view *view)
 static const film_world *world_of(const scene_view *view)
 {
     return view->world;
+}
+
+/* Film time of the step being taken. */
+static float step_seconds(const film_world *world)
+{
+    return (float)(world->clock.steps * MM_STEP_MS) * 0.001f;
 }
 
 /* ------------------------------------------------------------ land */
@@ -262,81 +272,107 @@ static void build_propeller(geometry *g)
     plane_build_propeller(&(plane_desc){0}, g);
 }
 
-static void plane_place(model *m, const film_plane *plane)
+/* The plane flies its circle as a function of film time, so the camera
+ * that chases it and the picture agree at every frame, not only at steps.
+ * The bank is a roll about the flight direction, applied inside. */
+mat4 film_plane_matrix_at(float seconds)
 {
-    /* Flying along the tangent of its circle, banked into the turn. */
-    model_place(m, vec3_make(FILM_CLEARING_X + sinf(plane->heading) * PLANE_CIRCLE_RADIUS_M,
-                             ground_height(FILM_CLEARING_X, FILM_CLEARING_Z) + PLANE_ALTITUDE_M,
-                             FILM_CLEARING_Z + cosf(plane->heading) * PLANE_CIRCLE_RADIUS_M));
-    m->yaw = plane->heading + MM_PI * 0.5f;
-    m->pitch = 0;
+    float heading = PLANE_TURN_RAD_S * seconds;
+    vec3 at = vec3_make(FILM_CLEARING_X + sinf(heading) * PLANE_CIRCLE_RADIUS_M,
+                        ground_height(FILM_CLEARING_X, FILM_CLEARING_Z) + PLANE_ALTITUDE_M,
+                        FILM_CLEARING_Z + cosf(heading) * PLANE_CIRCLE_RADIUS_M);
+    float c = cosf(PLANE_BANK_RAD), s = sinf(PLANE_BANK_RAD);
+    const mat4 roll = {{c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+    return mat4_mul(mat4_placement(at, heading + MM_PI * 0.5f, 0, 1), roll);
+}
+
+/* The propeller turns at full speed until the engine fails, then winds
+ * down to a standstill: the angle is the integral of that speed. */
+static float propeller_angle_at(float seconds)
+{
+    float fail = STORY_BAR_SECONDS(ENGINE_FAILS_BAR);
+    if (seconds <= fail)
+        return PROPELLER_RAD_S * seconds;
+    float after = seconds - fail;
+    return PROPELLER_RAD_S * (fail + PROPELLER_WIND_DOWN_S * (1 - expf(-after / PROPELLER_WIND_DOWN_S)));
+}
+
+/* The model keeps the step's pose, for culling and --object. */
+static void plane_follow(model *m, float seconds)
+{
+    mat4 pose = film_plane_matrix_at(seconds);
+    model_place(m, vec3_make(pose.m[12], pose.m[13], pose.m[14]));
+    m->yaw = PLANE_TURN_RAD_S * seconds + MM_PI * 0.5f;
 }
 
 static void plane_reset(model *m, void *context)
 {
-    film_world *world = context;
-    world->plane = (film_plane){0};
-    plane_place(m, &world->plane);
+    plane_follow(m, 0);
 }
 
 static void plane_step(model *m, float dt, void *context)
 {
-    film_plane *plane = &((film_world *)context)->plane;
-    plane->heading += PLANE_TURN_RAD_S * dt;
-    plane->propeller_angle += PROPELLER_RAD_S * dt;
-    if (plane->propeller_angle > 2 * MM_PI)
-        plane->propeller_angle -= 2 * MM_PI;
-    plane_place(m, plane);
-}
-
-/* The bank is a roll about the flight direction, which the model's yaw
- * and pitch cannot say: it is applied here, inside the placement. */
-static mat4 plane_matrix(const model *m)
-{
-    float c = cosf(PLANE_BANK_RAD), s = sinf(PLANE_BANK_RAD);
-    const mat4 roll = {{c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
-    return mat4_mul(model_matrix(m), roll);
+    plane_follow(m, step_seconds(context));
 }
 
 static void plane_draw(const model *m, const scene_view *view)
 {
     const render_material paint = {.tint = {1, 1, 1, 1}};
-    mat4 placement = plane_matrix(m);
+    mat4 placement = film_plane_matrix_at(view->time_seconds);
     render_mesh(&assets_of(view)->meshes[FILM_OBJECT_PLANE], &placement, &paint);
 }
 
 static void propeller_draw(const model *m, const scene_view *view)
 {
-    const film_world *world = world_of(view);
-    const model *airframe = &world->models[FILM_OBJECT_PLANE];
     plane_anchors anchors = plane_anchor_points(&(plane_desc){0});
-    float a = world->plane.propeller_angle, c = cosf(a), s = sinf(a);
+    float a = propeller_angle_at(view->time_seconds), c = cosf(a), s = sinf(a);
     const mat4 spin = {{c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, anchors.propeller_pivot.x, anchors.propeller_pivot.y,
                         anchors.propeller_pivot.z, 1}};
-    mat4 placement = mat4_mul(plane_matrix(airframe), spin);
+    mat4 placement = mat4_mul(film_plane_matrix_at(view->time_seconds), spin);
     const render_material paint = {.tint = {1, 1, 1, 1}, .double_sided = true};
     render_mesh(&assets_of(view)->meshes[FILM_OBJECT_PROPELLER], &placement, &paint);
 }
 
-/* The propeller rides on the plane: its own model only says where to
- * look for it (bounds follow the airframe). */
-static void propeller_step(model *m, float dt, void *context)
+static const model_class plane_class = {"plane", plane_reset, plane_step, plane_draw, 0};
+static const model_class propeller_class = {"propeller", plane_reset, plane_step, propeller_draw, 0};
+
+/* ------------------------------------------------------------ smoke */
+
+static void smoke_reset_model(model *m, void *context)
 {
-    const model *airframe = &((film_world *)context)->models[FILM_OBJECT_PLANE];
-    m->position = airframe->position;
-    m->yaw = airframe->yaw;
-    m->pitch = airframe->pitch;
+    smoke_reset(&((film_world *)context)->smoke, SMOKE_SEED);
+    plane_follow(m, 0);
 }
 
-static const model_class plane_class = {"plane", plane_reset, plane_step, plane_draw, 0};
-static const model_class propeller_class = {"propeller", 0, propeller_step, propeller_draw, 0};
+static void smoke_step_model(model *m, float dt, void *context)
+{
+    film_world *world = context;
+    float seconds = step_seconds(world);
+    mat4 pose = film_plane_matrix_at(seconds);
+    vec3 engine = mat4_transform_point(&pose, plane_anchor_points(&(plane_desc){0}).engine);
+    smoke_step(&world->smoke, dt, engine, seconds >= STORY_BAR_SECONDS(ENGINE_FAILS_BAR));
+    model_place(m, engine);
+}
+
+static void smoke_draw(const model *m, const scene_view *view)
+{
+    static float puffs[SMOKE_MAX_PUFFS][4];
+    const smoke_state *smoke = &world_of(view)->smoke;
+    int count = 0;
+    for (int i = 0; i < SMOKE_MAX_PUFFS; i++) {
+        const smoke_puff *p = &smoke->puffs[i];
+        if (p->age < 0)
+            continue;
+        puffs[count][0] = p->position.x, puffs[count][1] = p->position.y, puffs[count][2] = p->position.z;
+        puffs[count++][3] = p->size;
+    }
+    const float soot[4] = {0.22f, 0.22f, 0.24f, 0.45f};
+    render_points(puffs, sizeof puffs[0], count, soot);
+}
+
+static const model_class smoke_class = {"smoke", smoke_reset_model, smoke_step_model, smoke_draw, 0};
 
 /* ------------------------------------------------------------ snow */
-
-static float step_seconds(const film_world *world)
-{
-    return (float)(world->clock.steps * MM_STEP_MS) * 0.001f;
-}
 
 static void snow_reset_model(model *m, void *context)
 {
@@ -657,6 +693,9 @@ static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
                              {FILM_CLEARING_X + 3.4f, 2.2f, FILM_CLEARING_Z + 5.8f}}},
     [FILM_OBJECT_STONE] = {&stone_class, build_stone, {{-1.4f, -1.4f, -1.4f}, {1.4f, 1.4f, 1.4f}}},
     [FILM_OBJECT_PLANE] = {&plane_class, build_plane, {{-5, -2, -4}, {5, 2, 4}}},
+    /* A box round the engine the trail of the last seconds stays in (the
+     * plane flies 11 m/s); older puffs outside it are thin by then. */
+    [FILM_OBJECT_SMOKE] = {&smoke_class, 0, {{-40, -10, -40}, {40, 20, 40}}},
     /* The propeller disc at the nose, in the airframe's space. */
     [FILM_OBJECT_PROPELLER] = {&propeller_class, build_propeller, {{-1.3f, -1.4f, 1.9f}, {1.3f, 1.2f, 2.8f}}},
     [FILM_OBJECT_CUBE] = {&cube_class, build_cube,
@@ -720,12 +759,14 @@ void film_objects_set_scene(film_world *world, story_setting setting)
 {
     for (int i = 0; i < FILM_OBJECT_COUNT; i++) {
         bool on;
-        if (i == FILM_OBJECT_BINARY_RAIN)
+        if (i == FILM_OBJECT_PLANE || i == FILM_OBJECT_PROPELLER || i == FILM_OBJECT_SMOKE)
+            on = setting == STORY_SKY;
+        else if (i == FILM_OBJECT_BINARY_RAIN)
             on = setting == STORY_VOID || setting == STORY_LANDING;
         else if (i == FILM_OBJECT_DIGIT_TWO)
             on = setting == STORY_LANDING;
         else
-            on = setting == STORY_OUTDOOR;
+            on = setting == STORY_OUTDOOR || setting == STORY_SKY;
         world->models[i].draw_enabled = on;
         world->models[i].step_enabled = on;
     }

@@ -4,7 +4,7 @@
  * written to the same bars. Sky colours give every beat its own mood. */
 const story_beat story_beats[BEAT_COUNT] = {
     /* bar, setting, id, title, sky zenith, sky horizon */
-    {0, STORY_OUTDOOR, STORY_LABELS("prologue", "The engine fails and the narrator bails out")
+    {0, STORY_SKY, STORY_LABELS("prologue", "The engine fails and the narrator bails out")
      {0.18f, 0.32f, 0.66f}, {0.80f, 0.82f, 0.88f}},
     {6, STORY_OUTDOOR, STORY_LABELS("flight", "A flight low over the mountains, ending in the fall")
      {0.16f, 0.30f, 0.62f}, {0.78f, 0.84f, 0.90f}},
@@ -41,9 +41,12 @@ story_beat_id story_beat_at(float seconds)
  * real shots. */
 const story_camera_key story_camera_keys[] = {
     /* bar, cut, eye (x, above ground, z), target (x, above ground, z) */
-    /* prologue: the valley from high above, the plane circling */
-    {0, STORY_CUT, {-60, 55, 260}, {84, 45, -4}},
-    {6, 0, {10, 45, 170}, {84, 40, -4}},
+    /* prologue: flying with the plane over the valley; then beside the
+     * engine as it fails and smokes (the plane's own space: x left, z ahead) */
+    {0, STORY_CUT | STORY_FOLLOW_PLANE, {5, 3, -16}, {0, 0.5f, 8}},
+    {2.5f, 0, {9, 2.5f, -9}, {0, 0, 4}},
+    {2.5f, STORY_CUT | STORY_FOLLOW_PLANE, {-7, 1.2f, 5}, {0, -0.2f, 1}},
+    {6, 0, {-12, 4, -6}, {0, 0, 0}},
     /* flight: low and fast over the snow, dropping towards the clearing */
     {6, STORY_CUT, {-320, 30, 240}, {-150, 15, 120}},
     {9.5f, 0, {-150, 18, 110}, {0, 8, 30}},

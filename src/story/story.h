@@ -44,6 +44,7 @@ typedef enum story_beat_id {
 /* Where a beat happens: which set of objects is on, which sky. */
 typedef enum story_setting {
     STORY_OUTDOOR,          /* the mountains: land, snow, the objects on it */
+    STORY_SKY,              /* the mountains with the plane flying over them */
     STORY_VOID,             /* black space: the ones and zeros, nothing else */
     STORY_LANDING,          /* black space and the digit 2: SEGMENTATION FAULT */
     STORY_SCREEN,           /* the fake system crash: a full blue screen */
@@ -68,9 +69,13 @@ extern const float story_end_seconds;
  * shot (the one deliberate jump). Positions are map x and z in metres with
  * y as metres above the ground there. */
 #define STORY_CUT 1
+/* With STORY_FOLLOW_PLANE on a shot's first key, the shot's eye and target
+ * are in the plane's own space (x left, y up, z forward), not on the map:
+ * a camera flying with the aircraft. */
+#define STORY_FOLLOW_PLANE 2
 typedef struct story_camera_key {
     float bar;              /* film time in bars (fractions are beats) */
-    int cut;                /* STORY_CUT: a new shot starts here */
+    int cut;                /* STORY_CUT (| STORY_FOLLOW_PLANE): a new shot starts here */
     float eye[3];           /* x, height above ground, z */
     float target[3];        /* x, height above ground, z */
 } story_camera_key;
