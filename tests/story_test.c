@@ -104,6 +104,9 @@ static void each_beat_looks_like_itself(void **state)
             assert_true(s.pale_bottom > 0.5);
             if (!strcmp(id, "missing-mesh"))
                 assert_true(s.magenta > 0.005); /* the placeholder's colours */
+            /* Before the arrival the chalet's spot is still just snow. */
+            if (!strcmp(id, "wilderness") || !strcmp(id, "journey"))
+                assert_true(s.magenta < 0.001);
         }
     }
 }

@@ -765,8 +765,10 @@ void film_objects_set_scene(film_world *world, story_setting setting)
             on = setting == STORY_VOID || setting == STORY_LANDING;
         else if (i == FILM_OBJECT_DIGIT_TWO)
             on = setting == STORY_LANDING;
+        else if (i == FILM_OBJECT_CUBE)
+            on = setting == STORY_ARRIVAL;
         else
-            on = setting == STORY_OUTDOOR || setting == STORY_SKY;
+            on = setting == STORY_OUTDOOR || setting == STORY_SKY || setting == STORY_ARRIVAL;
         world->models[i].draw_enabled = on;
         world->models[i].step_enabled = on;
     }

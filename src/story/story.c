@@ -12,9 +12,9 @@ const story_beat story_beats[BEAT_COUNT] = {
      {0.20f, 0.34f, 0.60f}, {0.82f, 0.87f, 0.92f}},
     {19, STORY_OUTDOOR, STORY_LABELS("journey", "The journey through the mountains, and its mishaps")
      {0.22f, 0.30f, 0.46f}, {0.70f, 0.74f, 0.80f}},
-    {34, STORY_OUTDOOR, STORY_LABELS("missing-mesh", "Where the chalet should be: CHALET: MISSING MESH")
+    {34, STORY_ARRIVAL, STORY_LABELS("missing-mesh", "Where the chalet should be: CHALET: MISSING MESH")
      {0.20f, 0.30f, 0.55f}, {0.80f, 0.84f, 0.90f}},
-    {41, STORY_OUTDOOR, STORY_LABELS("memory", "The search for the place: UNINITIALIZED MEMORY")
+    {41, STORY_ARRIVAL, STORY_LABELS("memory", "The search for the place: UNINITIALIZED MEMORY")
      {0.12f, 0.16f, 0.30f}, {0.50f, 0.52f, 0.60f}},
     {47, STORY_VOID, STORY_LABELS("fall", "A fall through black space full of ones and zeros")
      {0.0f, 0.0f, 0.0f}, {0.02f, 0.03f, 0.02f}},

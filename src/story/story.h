@@ -45,6 +45,7 @@ typedef enum story_beat_id {
 typedef enum story_setting {
     STORY_OUTDOOR,          /* the mountains: land, snow, the objects on it */
     STORY_SKY,              /* the mountains with the plane flying over them */
+    STORY_ARRIVAL,          /* the mountains where the chalet should be: its placeholder */
     STORY_VOID,             /* black space: the ones and zeros, nothing else */
     STORY_LANDING,          /* black space and the digit 2: SEGMENTATION FAULT */
     STORY_SCREEN,           /* the fake system crash: a full blue screen */
