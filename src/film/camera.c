@@ -17,7 +17,13 @@ static vec3 key_point(const float xhz[3])
 {
     if (camera_follow)
         return vec3_make(xhz[0], xhz[1], xhz[2]);
-    return terrain_ground_point(&film_land_get()->ground, xhz[0], xhz[2], xhz[1]);
+    /* On a frozen lake the ground to stand on is the ice, not the bed. */
+    const film_land *land = film_land_get();
+    vec3 p = terrain_ground_point(&land->ground, xhz[0], xhz[2], xhz[1]);
+    const ice_lake *lake = ice_lake_at(&land->ice, xhz[0], xhz[2]);
+    if (lake && lake->level_m + xhz[1] > p.y)
+        p.y = lake->level_m + xhz[1];
+    return p;
 }
 
 /* Tangent at key k of a shot [first, last]: the slope between its
@@ -81,7 +87,10 @@ camera_pose camera_pose_at(float seconds)
     pose.target = hermite(key_point(a->target), key_tangent(k, first, last, 1), key_point(b->target),
                           key_tangent(k + 1, first, last, 1), u, span);
     pose = camera_in_world(pose, seconds);
-    float floor = terrain_height_at(&film_land_get()->ground, pose.eye.x, pose.eye.z) + CAMERA_MIN_CLEARANCE_M;
+    const film_land *land = film_land_get();
+    float floor = terrain_height_at(&land->ground, pose.eye.x, pose.eye.z);
+    const ice_lake *lake = ice_lake_at(&land->ice, pose.eye.x, pose.eye.z);
+    floor = (lake && lake->level_m > floor ? lake->level_m : floor) + CAMERA_MIN_CLEARANCE_M;
     if (pose.eye.y < floor)
         pose.eye.y = floor;
     return pose;

@@ -4,7 +4,7 @@
  * through them: within a shot a cubic Hermite curve whose tangents come
  * from the neighbouring keys and their times, so position and velocity are
  * continuous; a cut is the only jump. Heights in the keys are above the
- * ground, resolved on the film's terrain; the curve is kept above the
+ * ground (or the ice of a frozen lake), resolved on the film's terrain; the curve is kept above the
  * ground between keys too. A shot marked STORY_FOLLOW_PLANE is keyed in
  * the plane's own space and flies with it.
  *
@@ -15,7 +15,7 @@
 
 #include "core/mathlib.h"
 
-#define CAMERA_MIN_CLEARANCE_M 0.8f   /* never closer to the snow than this */
+#define CAMERA_MIN_CLEARANCE_M 0.4f   /* never closer to the snow or the ice than this */
 
 typedef struct camera_pose {
     vec3 eye, target;

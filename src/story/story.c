@@ -55,11 +55,17 @@ const story_camera_key story_camera_keys[] = {
     {13, STORY_CUT, {70, 1.7f, 12}, {84, 1.5f, -4}},
     {16, 0, {72, 1.7f, 10}, {110, 8, -40}},
     {19, 0, {74, 1.7f, 8}, {40, 4, -30}},
-    /* journey: walking round the pond, past the stone and the bushes */
-    {19, STORY_CUT, {30, 1.8f, 40}, {50, 1.2f, -5}},
-    {25, 0, {50, 1.8f, 28}, {63, 1.0f, -6}},
-    {30, 0, {70, 1.8f, 24}, {90, 1.2f, 0}},
-    {34, 0, {78, 1.8f, 20}, {84, 2.0f, -4}},
+    /* journey: across the frozen pond, past the stone and the bushes. The
+     * first mishap: a slip on the ice at bar 22.5, the view thrown up at
+     * the sky as the narrator falls back, then slowly up again. (The
+     * second, the blizzard, is in story_events.) */
+    {19, STORY_CUT, {24, 1.8f, 40}, {44, 1.2f, 0}},
+    {22.5f, 0, {36, 1.8f, 16}, {56, 0.8f, -6}},
+    {23.0f, 0, {37, 0.5f, 15}, {52, 9.0f, 4}},
+    {24.5f, 0, {38, 0.6f, 14}, {60, 2.0f, -6}},
+    {26, 0, {44, 1.8f, 12}, {63, 1.0f, -6}},
+    {30, 0, {62, 1.8f, 20}, {90, 1.2f, 0}},
+    {34, 0, {74, 1.8f, 20}, {84, 2.0f, -4}},
     /* missing-mesh: the placeholder where the chalet should be */
     {34, STORY_CUT, {76, 1.7f, 18}, {84, 2.5f, -4}},
     {41, 0, {94, 2.2f, 14}, {84, 2.5f, -4}},
