@@ -99,6 +99,8 @@ static void check(const char *name, pixel_counts c)
     } else if (!strcmp(name, "smoke")) {
         assert_true(SHARE(dark) > 0.001);      /* a trail of sooty puffs */
         assert_true(SHARE(red) < 0.0005);
+    } else if (!strcmp(name, "narrator")) {
+        assert_true(SHARE(dark) > 0.001);      /* a dark figure, falling */
     } else if (!strcmp(name, "digit-two")) {
         assert_true(SHARE(white) > 0.005);     /* a huge bone-white 2 */
     } else if (!strcmp(name, "missing-mesh-cube")) {
@@ -117,9 +119,12 @@ static void every_object_shows_its_own_colours(void **state)
     static char names[TEST_OUTPUT_BYTES];
     strcpy(names, list.out);
     int count = 0;
-    for (char *name = strtok(names, "\n"); name; name = strtok(0, "\n"), count++)
-        /* The engine fails at bar 2: by 8 s the smoke has a trail. */
-        check(name, render_object(name, strcmp(name, "smoke") ? 5 : 8));
+    for (char *name = strtok(names, "\n"); name; name = strtok(0, "\n"), count++) {
+        /* The engine fails at bar 2 (by 8 s the smoke has a trail); the
+         * narrator jumps at bar 4.5 (10.8 s). */
+        double seconds = !strcmp(name, "smoke") ? 8 : !strcmp(name, "narrator") ? 11.5 : 5;
+        check(name, render_object(name, seconds));
+    }
     assert_true(count >= 8);
 }
 

@@ -38,6 +38,7 @@ typedef enum film_object_id {
     FILM_OBJECT_PLANE,
     FILM_OBJECT_PROPELLER,
     FILM_OBJECT_SMOKE,          /* the failing engine's trail */
+    FILM_OBJECT_NARRATOR,       /* the figure who jumps out of the plane */
     FILM_OBJECT_CUBE,
     FILM_OBJECT_MEMORY_MARKER,  /* the spot marked UNINITIALIZED MEMORY */
     FILM_OBJECT_FLAG_POLE,

@@ -54,6 +54,9 @@
 #define PROPELLER_RAD_S 60.0f
 #define PROPELLER_WIND_DOWN_S 1.5f /* the dead engine's propeller stops */
 #define ENGINE_FAILS_BAR 2.0f
+#define NARRATOR_JUMPS_BAR 4.5f
+#define NARRATOR_JUMP_SPEED_M_S 2.5f    /* out of the door, on top of the plane's speed */
+#define NARRATOR_SCALE 0.4f             /* the boulder shape, shrunk to a tumbling figure */
 #define SMOKE_SEED 13
 
 /* Snowfall in a box that moves with the camera (SPEC 3.9). */
@@ -335,6 +338,63 @@ static void propeller_draw(const model *m, const scene_view *view)
 
 static const model_class plane_class = {"plane", plane_reset, plane_step, plane_draw, 0};
 static const model_class propeller_class = {"propeller", plane_reset, plane_step, propeller_draw, 0};
+
+/* ------------------------------------------------------------ the jump */
+
+/* The narrator leaves by the cabin door at NARRATOR_JUMPS_BAR with the
+ * plane's own velocity plus a push outwards, then falls freely: a
+ * function of film time, like the plane. */
+static bool narrator_pose_at(float seconds, mat4 *pose)
+{
+    float jump = STORY_BAR_SECONDS(NARRATOR_JUMPS_BAR), since = seconds - jump;
+    if (since < 0)
+        return false;
+    plane_anchors anchors = plane_anchor_points(&(plane_desc){0});
+    mat4 at_jump = film_plane_matrix_at(jump);
+    vec3 door = mat4_transform_point(&at_jump, anchors.door);
+    const float *r = at_jump.m;
+    vec3 out = vec3_make(r[0] * anchors.door_outward.x + r[4] * anchors.door_outward.y + r[8] * anchors.door_outward.z,
+                         r[1] * anchors.door_outward.x + r[5] * anchors.door_outward.y + r[9] * anchors.door_outward.z,
+                         r[2] * anchors.door_outward.x + r[6] * anchors.door_outward.y + r[10] * anchors.door_outward.z);
+    /* The plane's velocity: along its nose (+z of its space), radius
+     * times turn rate. */
+    vec3 forward = vec3_make(r[8], r[9], r[10]);
+    vec3 velocity = vec3_add(vec3_scale(forward, PLANE_CIRCLE_RADIUS_M * PLANE_TURN_RAD_S),
+                             vec3_scale(out, NARRATOR_JUMP_SPEED_M_S));
+    vec3 p = vec3_add(door, vec3_scale(velocity, since));
+    p.y -= 0.5f * 9.81f * since * since;
+    *pose = mat4_placement(p, since * 3.0f, since * 2.2f, NARRATOR_SCALE);
+    return true;
+}
+
+static void narrator_follow(model *m, float seconds)
+{
+    mat4 pose;
+    if (!narrator_pose_at(seconds, &pose))
+        pose = film_plane_matrix_at(seconds);
+    model_place(m, vec3_make(pose.m[12], pose.m[13], pose.m[14]));
+}
+
+static void narrator_reset(model *m, void *context)
+{
+    narrator_follow(m, 0);
+}
+
+static void narrator_step(model *m, float dt, void *context)
+{
+    narrator_follow(m, step_seconds(context));
+}
+
+static void narrator_draw(const model *m, const scene_view *view)
+{
+    mat4 pose;
+    if (!narrator_pose_at(view->time_seconds, &pose))
+        return;
+    const render_material jacket = {.tint = {0.32f, 0.22f, 0.16f, 1}};
+    render_mesh(&assets_of(view)->meshes[FILM_OBJECT_STONE], &pose, &jacket);
+}
+
+static const model_class narrator_class = {"narrator", narrator_reset, narrator_step, narrator_draw, 0};
 
 /* ------------------------------------------------------------ smoke */
 
@@ -696,6 +756,7 @@ static const film_object_desc film_objects[FILM_OBJECT_COUNT] = {
     /* A box round the engine the trail of the last seconds stays in (the
      * plane flies 11 m/s); older puffs outside it are thin by then. */
     [FILM_OBJECT_SMOKE] = {&smoke_class, 0, {{-40, -10, -40}, {40, 20, 40}}},
+    [FILM_OBJECT_NARRATOR] = {&narrator_class, 0, {{-1, -1, -1}, {1, 1, 1}}},
     /* The propeller disc at the nose, in the airframe's space. */
     [FILM_OBJECT_PROPELLER] = {&propeller_class, build_propeller, {{-1.3f, -1.4f, 1.9f}, {1.3f, 1.2f, 2.8f}}},
     [FILM_OBJECT_CUBE] = {&cube_class, build_cube,
@@ -759,7 +820,8 @@ void film_objects_set_scene(film_world *world, story_setting setting)
 {
     for (int i = 0; i < FILM_OBJECT_COUNT; i++) {
         bool on;
-        if (i == FILM_OBJECT_PLANE || i == FILM_OBJECT_PROPELLER || i == FILM_OBJECT_SMOKE)
+        if (i == FILM_OBJECT_PLANE || i == FILM_OBJECT_PROPELLER || i == FILM_OBJECT_SMOKE ||
+            i == FILM_OBJECT_NARRATOR)
             on = setting == STORY_SKY;
         else if (i == FILM_OBJECT_BINARY_RAIN)
             on = setting == STORY_VOID || setting == STORY_LANDING;

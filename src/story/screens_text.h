@@ -21,7 +21,10 @@
     "",                                                                \
     "*** CHALET.MDL - ADDRESS 0X00000002 BASE AT 0X00000000",          \
     "",                                                                \
-    "BEGINNING DUMP OF PHYSICAL MEMORY",
+    "BEGINNING DUMP OF PHYSICAL MEMORY",                               \
+    "0000: CD CD CD CD 00 00 00 02 DE AD BE EF 4D 45 53 48",           \
+    "0010: 43 48 41 4C 45 54 00 00 BA AD F0 0D CC CC CC CC",           \
+    "0020: 00 00 00 00 6E 6F 20 6D 65 73 68 00 FE EE FE EE",
 
 /* The closing credits, scrolling up; the first line is the title. */
 #define STORY_CREDITS_LINES                                            \

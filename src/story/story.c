@@ -42,11 +42,13 @@ story_beat_id story_beat_at(float seconds)
 const story_camera_key story_camera_keys[] = {
     /* bar, cut, eye (x, above ground, z), target (x, above ground, z) */
     /* prologue: flying with the plane over the valley; then beside the
-     * engine as it fails and smokes (the plane's own space: x left, z ahead) */
+     * engine as it fails and smokes, and the door the narrator jumps from
+     * at bar 4.5 (the plane's own space: x left, z ahead) */
     {0, STORY_CUT | STORY_FOLLOW_PLANE, {5, 3, -16}, {0, 0.5f, 8}},
     {2.5f, 0, {9, 2.5f, -9}, {0, 0, 4}},
-    {2.5f, STORY_CUT | STORY_FOLLOW_PLANE, {-7, 1.2f, 5}, {0, -0.2f, 1}},
-    {6, 0, {-12, 4, -6}, {0, 0, 0}},
+    {2.5f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
+    {4.5f, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
+    {6, 0, {13, 2.5f, -6}, {2, -6, 2}},
     /* flight: low and fast over the snow, dropping towards the clearing */
     {6, STORY_CUT, {-320, 30, 240}, {-150, 15, 120}},
     {9.5f, 0, {-150, 18, 110}, {0, 8, 30}},
