@@ -552,17 +552,17 @@ static const model_class memory_marker_class = {"memory-marker", memory_marker_r
 
 #define DIGIT_TWO_HEIGHT_M 24.0f
 
+/* The 2 lies flat where the clearing was, its top towards -z, so the
+ * camera falling onto it from the south reads it the right way up. */
 static void digit_two_reset(model *m, void *context)
 {
-    /* Where the held camera of the last shots looks: the clearing. */
-    model_place(m, vec3_make(FILM_CLEARING_X, ground_height(FILM_CLEARING_X, FILM_CLEARING_Z) + DIGIT_TWO_HEIGHT_M * 0.5f,
-                             FILM_CLEARING_Z));
+    model_place(m, vec3_make(FILM_CLEARING_X, ground_height(FILM_CLEARING_X, FILM_CLEARING_Z) + 0.3f, FILM_CLEARING_Z));
+    m->pitch = -MM_PI * 0.5f;
 }
 
 static void digit_two_draw(const model *m, const scene_view *view)
 {
-    float yaw = atan2f(view->camera.x - m->position.x, view->camera.z - m->position.z);
-    mat4 placement = mat4_placement(m->position, yaw, 0, 1);
+    mat4 placement = model_matrix(m);
     const float bone[4] = {0.95f, 0.95f, 0.9f, 1};
     render_text("2", &placement, DIGIT_TWO_HEIGHT_M, bone);
 }

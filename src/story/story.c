@@ -49,10 +49,12 @@ const story_camera_key story_camera_keys[] = {
     {2.5f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
     {4.5f, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
     {6, 0, {13, 2.5f, -6}, {2, -6, 2}},
-    /* flight: low and fast over the snow, dropping towards the clearing */
+    /* flight: hanging under the canopy, low and fast over the snow, then
+     * the fall: the last bar drops 20 m to the ground */
     {6, STORY_CUT, {-320, 30, 240}, {-150, 15, 120}},
-    {9.5f, 0, {-150, 18, 110}, {0, 8, 30}},
-    {13, 0, {40, 3, 14}, {84, 1, -4}},
+    {9.5f, 0, {-150, 22, 110}, {0, 10, 30}},
+    {12, 0, {10, 22, 30}, {84, 2, -4}},
+    {13, 0, {36, 1.2f, 16}, {84, 1, -4}},
     /* wilderness: standing in the snow, looking round */
     {13, STORY_CUT, {70, 1.7f, 12}, {84, 1.5f, -4}},
     {16, 0, {72, 1.7f, 10}, {110, 8, -40}},
@@ -76,9 +78,17 @@ const story_camera_key story_camera_keys[] = {
     {41, STORY_CUT, {60, 2.0f, 18}, {40, 0.5f, -10}},
     {44, 0, {48, 2.0f, 36}, {28, 0.8f, 34}},
     {47, 0, {29, 0.9f, 34.5f}, {28, -2.0f, 33}},
-    /* fall, segfault, crash, credits: held on the clearing until their
-     * scenes exist */
-    {47, STORY_CUT, {84, 12, 30}, {84, 1, -4}},
+    /* fall: black space, the ones and zeros streaming past */
+    {47, STORY_CUT, {84, 40, 30}, {84, 30, -4}},
+    {53, 0, {84, 48, 20}, {84, 38, -4}},
+    /* segfault: dropping onto the giant 2 lying below; the impact is a
+     * cut to the narrator lying on it */
+    {53, STORY_CUT, {84, 70, 14}, {84, 0, -6}},
+    {54, 0, {84, 3, 4}, {84, 0, -10}},
+    {54, STORY_CUT, {84, 2.2f, 4}, {84, 0.5f, -10}},
+    {56, 0, {84, 2.0f, 3.5f}, {84, 0.8f, -12}},
+    /* crash and credits are screens: the camera only waits */
+    {56, STORY_CUT, {84, 12, 30}, {84, 1, -4}},
     {STORY_END_BAR, 0, {100, 20, 40}, {84, 1, -4}},
 };
 
