@@ -5,6 +5,8 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include "scene/mesh_test_util.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -188,27 +190,15 @@ static void bush_skeleton_grows_down_as_lightning(void **state)
     free(bolt);
 }
 
-typedef struct mesh {
-    geometry g;
-    gfx_vertex *vertices;
-    uint32_t *indices;
-} mesh;
+typedef test_mesh mesh;
 
 static mesh build_mesh(const bush *shrub)
 {
     geometry counting = geometry_make(0, 0, 0, 0);
     bush_build_geometry(shrub, &counting);
-    assert_true(counting.vertex_count > 0);
-    mesh m;
-    m.vertices = malloc(sizeof *m.vertices * (size_t)counting.vertex_count);
-    m.indices = malloc(sizeof *m.indices * (size_t)counting.index_count);
-    assert_non_null(m.vertices);
-    assert_non_null(m.indices);
-    m.g = geometry_make(m.vertices, counting.vertex_count, m.indices, counting.index_count);
+    mesh m = test_mesh_sized(&counting, 0, 0);
     bush_build_geometry(shrub, &m.g);
-    assert_false(m.g.overflow);
-    assert_int_equal(m.g.vertex_count, counting.vertex_count);
-    assert_int_equal(m.g.index_count, counting.index_count);
+    test_mesh_check_filled(&m, &counting, 0, 0);
     return m;
 }
 
@@ -261,8 +251,7 @@ static void bush_geometry_is_finite_and_fits_the_skeleton(void **state)
             assert_true(mesh_min[c] >= lo[c] - thickest - DISTANCE_TOLERANCE);
             assert_true(mesh_max[c] <= hi[c] + thickest + DISTANCE_TOLERANCE);
         }
-        free(m.vertices);
-        free(m.indices);
+        test_mesh_free(&m);
         free(shrub);
     }
 }
@@ -288,8 +277,7 @@ static void bush_geometry_faces_point_outwards(void **state)
     /* Counter-clockwise from outside, as the lit shader's normals say;
        a sharp kink may fold a sliver, so allow a few. */
     assert_true(agreeing >= triangles * 98 / 100);
-    free(m.vertices);
-    free(m.indices);
+    test_mesh_free(&m);
     free(shrub);
 }
 

@@ -5,6 +5,8 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include "scene/mesh_test_util.h"
+
 #include <math.h>
 #include <stdbool.h>
 #include <stdlib.h>
@@ -20,11 +22,7 @@
 #define SPAN_MIN_M 8.0f
 #define SPAN_MAX_M 10.0f
 
-typedef struct mesh {
-    geometry g;
-    gfx_vertex *vertices;
-    uint32_t *indices;
-} mesh;
+typedef test_mesh mesh;
 
 typedef void (*build_fn)(const plane_desc *desc, geometry *g);
 
@@ -32,35 +30,10 @@ static mesh build(build_fn builder, const plane_desc *desc)
 {
     geometry counting = geometry_make(0, 0, 0, 0);
     builder(desc, &counting);
-    assert_true(counting.vertex_count > 0);
-    mesh m;
-    m.vertices = malloc(sizeof *m.vertices * (size_t)counting.vertex_count);
-    m.indices = malloc(sizeof *m.indices * (size_t)counting.index_count);
-    assert_non_null(m.vertices);
-    assert_non_null(m.indices);
-    m.g = geometry_make(m.vertices, counting.vertex_count, m.indices, counting.index_count);
+    mesh m = test_mesh_sized(&counting, 0, 0);
     builder(desc, &m.g);
-    assert_false(m.g.overflow);
-    assert_int_equal(m.g.vertex_count, counting.vertex_count);
+    test_mesh_check_filled(&m, &counting, 0, 0);
     return m;
-}
-
-static void release(mesh *m)
-{
-    free(m->vertices);
-    free(m->indices);
-}
-
-static vec3 position_of(const mesh *m, uint32_t v)
-{
-    const float *p = m->vertices[v].position;
-    return vec3_make(p[0], p[1], p[2]);
-}
-
-static vec3 normal_of(const mesh *m, uint32_t v)
-{
-    const float *n = m->vertices[v].normal;
-    return vec3_make(n[0], n[1], n[2]);
 }
 
 static void extent(const mesh *m, int axis, float *lo, float *hi)
@@ -77,16 +50,16 @@ static void plane_body_is_symmetric_about_x_zero(void **state)
 {
     mesh m = build(plane_build_geometry, &(plane_desc){0});
     for (int v = 0; v < m.g.vertex_count; v++) {
-        vec3 p = position_of(&m, (uint32_t)v), n = normal_of(&m, (uint32_t)v);
+        vec3 p = test_mesh_position(&m, (uint32_t)v), n = test_mesh_normal(&m, (uint32_t)v);
         vec3 mirrored_p = vec3_make(-p.x, p.y, p.z), mirrored_n = vec3_make(-n.x, n.y, n.z);
         bool found = false;
         for (int w = 0; w < m.g.vertex_count && !found; w++)
-            found = vec3_length(vec3_sub(position_of(&m, (uint32_t)w), mirrored_p)) < MIRROR_TOLERANCE &&
-                    vec3_length(vec3_sub(normal_of(&m, (uint32_t)w), mirrored_n)) < UNIT_TOLERANCE;
+            found = vec3_length(vec3_sub(test_mesh_position(&m, (uint32_t)w), mirrored_p)) < MIRROR_TOLERANCE &&
+                    vec3_length(vec3_sub(test_mesh_normal(&m, (uint32_t)w), mirrored_n)) < UNIT_TOLERANCE;
         if (!found)
             fail_msg("vertex %d at (%g, %g, %g) has no mirror twin", v, p.x, p.y, p.z);
     }
-    release(&m);
+    test_mesh_free(&m);
 }
 
 static void plane_wingspan_is_a_light_aircraft(void **state)
@@ -100,12 +73,12 @@ static void plane_wingspan_is_a_light_aircraft(void **state)
     /* Longer across than nose to tail, and much lower than long. */
     assert_true(front - back < right - left);
     assert_true(top - bottom < 0.5f * (front - back));
-    release(&m);
+    test_mesh_free(&m);
 
     mesh big = build(plane_build_geometry, &(plane_desc){.wingspan = 11});
     extent(&big, 0, &left, &right);
     assert_float_equal(right - left, 11.0f, 0.01f);
-    release(&big);
+    test_mesh_free(&big);
 }
 
 static void plane_nose_is_the_front_most_point(void **state)
@@ -115,7 +88,7 @@ static void plane_nose_is_the_front_most_point(void **state)
     for (int v = 1; v < m.g.vertex_count; v++)
         if (m.vertices[v].position[2] > m.vertices[front].position[2])
             front = v;
-    vec3 nose = position_of(&m, (uint32_t)front);
+    vec3 nose = test_mesh_position(&m, (uint32_t)front);
     assert_true(nose.z > 1.0f);
     assert_float_equal(nose.x, 0.0f, MIRROR_TOLERANCE);
     float back, ahead;
@@ -130,8 +103,8 @@ static void plane_nose_is_the_front_most_point(void **state)
     float prop_back, prop_front;
     extent(&prop, 2, &prop_back, &prop_front);
     assert_true(at.propeller_pivot.z + prop_front > nose.z);
-    release(&prop);
-    release(&m);
+    test_mesh_free(&prop);
+    test_mesh_free(&m);
 }
 
 static void assert_clean_triangles(const mesh *m)
@@ -140,16 +113,16 @@ static void assert_clean_triangles(const mesh *m)
         uint32_t i[3] = {m->indices[t], m->indices[t + 1], m->indices[t + 2]};
         for (int k = 0; k < 3; k++) {
             assert_true(i[k] < (uint32_t)m->g.vertex_count);
-            assert_float_equal(vec3_length(normal_of(m, i[k])), 1.0f, UNIT_TOLERANCE);
+            assert_float_equal(vec3_length(test_mesh_normal(m, i[k])), 1.0f, UNIT_TOLERANCE);
         }
-        vec3 a = position_of(m, i[0]), b = position_of(m, i[1]), c = position_of(m, i[2]);
+        vec3 a = test_mesh_position(m, i[0]), b = test_mesh_position(m, i[1]), c = test_mesh_position(m, i[2]);
         vec3 face = vec3_cross(vec3_sub(b, a), vec3_sub(c, a));
         float area = 0.5f * vec3_length(face);
         if (!(area > SMALLEST_AREA_M2))
             fail_msg("triangle %d has area %g m^2", t / 3, area);
         /* The stored normal is the winding's: counter-clockwise = front. */
         for (int k = 0; k < 3; k++)
-            assert_true(vec3_dot(face, normal_of(m, i[k])) > 0);
+            assert_true(vec3_dot(face, test_mesh_normal(m, i[k])) > 0);
     }
 }
 
@@ -157,10 +130,10 @@ static void plane_has_no_degenerate_triangles(void **state)
 {
     mesh body = build(plane_build_geometry, &(plane_desc){0});
     assert_clean_triangles(&body);
-    release(&body);
+    test_mesh_free(&body);
     mesh prop = build(plane_build_propeller, &(plane_desc){0});
     assert_clean_triangles(&prop);
-    release(&prop);
+    test_mesh_free(&prop);
 }
 
 /* Signed volume by the divergence theorem: positive when the faces are
@@ -169,8 +142,8 @@ static float signed_volume(const mesh *m)
 {
     double volume = 0;
     for (int t = 0; t < m->g.index_count; t += 3) {
-        vec3 a = position_of(m, m->indices[t]), b = position_of(m, m->indices[t + 1]),
-             c = position_of(m, m->indices[t + 2]);
+        vec3 a = test_mesh_position(m, m->indices[t]), b = test_mesh_position(m, m->indices[t + 1]),
+             c = test_mesh_position(m, m->indices[t + 2]);
         volume += vec3_dot(a, vec3_cross(b, c)) / 6.0;
     }
     return (float)volume;
@@ -182,11 +155,11 @@ static void plane_faces_point_outwards(void **state)
     /* A fuselage about 1 m wide and 6 m long holds a few cubic metres. */
     float volume = signed_volume(&body);
     assert_true(volume > 2.0f && volume < 12.0f);
-    release(&body);
+    test_mesh_free(&body);
 
     mesh prop = build(plane_build_propeller, &(plane_desc){0});
     assert_true(signed_volume(&prop) > 0);
-    release(&prop);
+    test_mesh_free(&prop);
 }
 
 static void plane_propeller_is_balanced(void **state)
@@ -196,13 +169,13 @@ static void plane_propeller_is_balanced(void **state)
     double total_area = 0;
     float reach = 0;
     for (int t = 0; t < prop.g.index_count; t += 3) {
-        vec3 a = position_of(&prop, prop.indices[t]), b = position_of(&prop, prop.indices[t + 1]),
-             c = position_of(&prop, prop.indices[t + 2]);
+        vec3 a = test_mesh_position(&prop, prop.indices[t]), b = test_mesh_position(&prop, prop.indices[t + 1]),
+             c = test_mesh_position(&prop, prop.indices[t + 2]);
         float area = 0.5f * vec3_length(vec3_cross(vec3_sub(b, a), vec3_sub(c, a)));
         centroid = vec3_add(centroid, vec3_scale(vec3_add(vec3_add(a, b), c), area / 3));
         total_area += area;
         for (int k = 0; k < 3; k++) {
-            vec3 p = position_of(&prop, prop.indices[t + k]);
+            vec3 p = test_mesh_position(&prop, prop.indices[t + k]);
             reach = fmaxf(reach, sqrtf(p.x * p.x + p.y * p.y));
         }
     }
@@ -213,7 +186,7 @@ static void plane_propeller_is_balanced(void **state)
     /* Blades long enough to read as a propeller, short enough to clear the
        ground beneath the wheels. */
     assert_true(reach > 0.7f && reach < 1.2f);
-    release(&prop);
+    test_mesh_free(&prop);
 }
 
 static void plane_anchors_sit_where_the_story_needs_them(void **state)
@@ -232,14 +205,14 @@ static void plane_anchors_sit_where_the_story_needs_them(void **state)
     assert_true(fabsf(at.door_outward.y) < 0.5f);
     float nearest = INFINITY;
     for (int v = 0; v < body.g.vertex_count; v++) {
-        vec3 p = position_of(&body, (uint32_t)v);
+        vec3 p = test_mesh_position(&body, (uint32_t)v);
         nearest = fminf(nearest, vec3_length(vec3_sub(p, at.door)));
         vec3 outside = vec3_add(at.door, vec3_scale(at.door_outward, 0.3f));
         assert_true(vec3_length(vec3_sub(p, outside)) > 0.2f);
     }
     assert_true(nearest < 0.7f);
     assert_true(at.door.y > bottom && at.door.y < top);
-    release(&body);
+    test_mesh_free(&body);
 
     /* Anchors scale with the aircraft. */
     plane_anchors big = plane_anchor_points(&(plane_desc){.wingspan = 18});
@@ -254,8 +227,8 @@ static void plane_livery_shows_paint_and_glass(void **state)
         build(plane_build_geometry, &(plane_desc){.body_color = {1, 1, 1, 1}, .stripe_color = {1, 0, 0, 1}});
     float painted = 0, striped = 0, other = 0;
     for (int t = 0; t < m.g.index_count; t += 3) {
-        vec3 a = position_of(&m, m.indices[t]), b = position_of(&m, m.indices[t + 1]),
-             c = position_of(&m, m.indices[t + 2]);
+        vec3 a = test_mesh_position(&m, m.indices[t]), b = test_mesh_position(&m, m.indices[t + 1]),
+             c = test_mesh_position(&m, m.indices[t + 2]);
         float area = 0.5f * vec3_length(vec3_cross(vec3_sub(b, a), vec3_sub(c, a)));
         const float *color = m.vertices[m.indices[t]].color;
         if (memcmp(color, white, sizeof white) == 0)
@@ -271,7 +244,7 @@ static void plane_livery_shows_paint_and_glass(void **state)
     assert_true(painted > 0.6f * total);
     assert_true(striped > 0.05f * total);
     assert_true(other > 0.01f * total);
-    release(&m);
+    test_mesh_free(&m);
 }
 
 int main(void)

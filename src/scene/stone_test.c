@@ -5,6 +5,8 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include "scene/mesh_test_util.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,11 +17,7 @@
 #define UNIT_TOLERANCE 1e-4f
 #define SEED_COUNT 6
 
-typedef struct mesh {
-    geometry g;
-    gfx_vertex *vertices;
-    uint32_t *indices;
-} mesh;
+typedef test_mesh mesh;
 
 /* Builds desc into a geometry that already holds `already` vertices and
    triangles of something else, sized by a dry run. */
@@ -27,23 +25,14 @@ static mesh build_after(const stone_desc *desc, int already)
 {
     geometry counting = geometry_make(0, 0, 0, 0);
     stone_build_geometry(desc, &counting);
-    assert_true(counting.vertex_count > 0);
-    mesh m;
-    m.vertices = calloc((size_t)(counting.vertex_count + already), sizeof *m.vertices);
-    m.indices = calloc((size_t)(counting.index_count + 3 * already), sizeof *m.indices);
-    assert_non_null(m.vertices);
-    assert_non_null(m.indices);
-    m.g = geometry_make(m.vertices, counting.vertex_count + already, m.indices,
-                        counting.index_count + 3 * already);
+    mesh m = test_mesh_sized(&counting, already, 3 * already);
     const float white[4] = {1, 1, 1, 1};
     for (int i = 0; i < already; i++) {
         uint32_t v = geometry_vertex(&m.g, vec3_make(100, 0, (float)i), vec3_make(0, 1, 0), white);
         geometry_triangle(&m.g, v, v, v);
     }
     stone_build_geometry(desc, &m.g);
-    assert_false(m.g.overflow);
-    assert_int_equal(m.g.vertex_count, counting.vertex_count + already);
-    assert_int_equal(m.g.index_count, counting.index_count + 3 * already);
+    test_mesh_check_filled(&m, &counting, already, 3 * already);
     return m;
 }
 
@@ -52,25 +41,6 @@ static mesh build(const stone_desc *desc)
     return build_after(desc, 0);
 }
 
-static void release(mesh *m)
-{
-    free(m->vertices);
-    free(m->indices);
-}
-
-static vec3 position_of(const mesh *m, uint32_t v)
-{
-    const float *p = m->vertices[v].position;
-    return vec3_make(p[0], p[1], p[2]);
-}
-
-static vec3 normal_of(const mesh *m, uint32_t v)
-{
-    const float *n = m->vertices[v].normal;
-    return vec3_make(n[0], n[1], n[2]);
-}
-
-/* Counts how often each directed edge occurs among triangles first.. */
 static void assert_closed_and_consistent(const mesh *m, int first_vertex, int first_index)
 {
     int vertices = m->g.vertex_count - first_vertex;
@@ -110,7 +80,7 @@ static void stone_mesh_is_closed(void **state)
     for (int subdivisions = 1; subdivisions <= 4; subdivisions++) {
         mesh m = build(&(stone_desc){.subdivisions = subdivisions, .seed = 1});
         assert_closed_and_consistent(&m, 0, 0);
-        release(&m);
+        test_mesh_free(&m);
     }
 }
 
@@ -118,7 +88,7 @@ static void stone_mesh_is_closed_after_other_geometry(void **state)
 {
     mesh m = build_after(&(stone_desc){.seed = 2}, 17);
     assert_closed_and_consistent(&m, 17, 3 * 17);
-    release(&m);
+    test_mesh_free(&m);
 }
 
 static void stone_normals_point_outwards(void **state)
@@ -126,18 +96,18 @@ static void stone_normals_point_outwards(void **state)
     for (uint64_t seed = 0; seed < SEED_COUNT; seed++) {
         mesh m = build(&(stone_desc){.radius_min = 0.7f, .radius_max = 1.5f, .seed = seed});
         for (int v = 0; v < m.g.vertex_count; v++) {
-            vec3 normal = normal_of(&m, (uint32_t)v);
+            vec3 normal = test_mesh_normal(&m, (uint32_t)v);
             assert_float_equal(vec3_length(normal), 1.0f, UNIT_TOLERANCE);
-            assert_true(vec3_dot(normal, position_of(&m, (uint32_t)v)) > 0);
+            assert_true(vec3_dot(normal, test_mesh_position(&m, (uint32_t)v)) > 0);
         }
         /* Winding agrees: counter-clockwise seen from outside. */
         for (int t = 0; t < m.g.index_count; t += 3) {
-            vec3 a = position_of(&m, m.indices[t]), b = position_of(&m, m.indices[t + 1]),
-                 c = position_of(&m, m.indices[t + 2]);
+            vec3 a = test_mesh_position(&m, m.indices[t]), b = test_mesh_position(&m, m.indices[t + 1]),
+                 c = test_mesh_position(&m, m.indices[t + 2]);
             vec3 face = vec3_cross(vec3_sub(b, a), vec3_sub(c, a));
             assert_true(vec3_dot(face, vec3_add(vec3_add(a, b), c)) > 0);
         }
-        release(&m);
+        test_mesh_free(&m);
     }
 }
 
@@ -152,7 +122,7 @@ static void stone_radius_stays_within_bounds(void **state)
         mesh m = build(&descs[d]);
         float nearest = INFINITY, farthest = 0;
         for (int v = 0; v < m.g.vertex_count; v++) {
-            float r = vec3_length(position_of(&m, (uint32_t)v));
+            float r = vec3_length(test_mesh_position(&m, (uint32_t)v));
             assert_true(r >= descs[d].radius_min - RADIUS_TOLERANCE);
             assert_true(r <= descs[d].radius_max + RADIUS_TOLERANCE);
             nearest = fminf(nearest, r);
@@ -160,7 +130,7 @@ static void stone_radius_stays_within_bounds(void **state)
         }
         /* Lumpy, not a ball: the surface uses much of the allowed shell. */
         assert_true(farthest - nearest > 0.4f * (descs[d].radius_max - descs[d].radius_min));
-        release(&m);
+        test_mesh_free(&m);
     }
 }
 
@@ -173,7 +143,7 @@ static void stone_flattening_makes_it_squat(void **state)
             extent[c] = fmaxf(extent[c], fabsf(m.vertices[v].position[c]));
     assert_true(extent[1] < 0.9f * extent[0]);
     assert_true(extent[1] < 0.9f * extent[2]);
-    release(&m);
+    test_mesh_free(&m);
 }
 
 static void stone_is_deterministic_and_seeded(void **state)
@@ -191,11 +161,11 @@ static void stone_is_deterministic_and_seeded(void **state)
     for (int v = 0; v < first.g.vertex_count; v++)
         largest_move =
             fmaxf(largest_move,
-                  vec3_length(vec3_sub(position_of(&first, (uint32_t)v), position_of(&other, (uint32_t)v))));
+                  vec3_length(vec3_sub(test_mesh_position(&first, (uint32_t)v), test_mesh_position(&other, (uint32_t)v))));
     assert_true(largest_move > 0.05f);
-    release(&first);
-    release(&second);
-    release(&other);
+    test_mesh_free(&first);
+    test_mesh_free(&second);
+    test_mesh_free(&other);
 }
 
 static void stone_subdivision_refines_the_surface(void **state)
@@ -207,13 +177,13 @@ static void stone_subdivision_refines_the_surface(void **state)
         float longest = 0;
         for (int t = 0; t < m.g.index_count; t += 3)
             for (int k = 0; k < 3; k++)
-                longest = fmaxf(longest, vec3_length(vec3_sub(position_of(&m, m.indices[t + k]),
-                                                              position_of(&m, m.indices[t + (k + 1) % 3]))));
+                longest = fmaxf(longest, vec3_length(vec3_sub(test_mesh_position(&m, m.indices[t + k]),
+                                                              test_mesh_position(&m, m.indices[t + (k + 1) % 3]))));
         assert_true(m.g.index_count / 3 > previous_triangles);
         assert_true(longest < previous_longest);
         previous_triangles = m.g.index_count / 3;
         previous_longest = longest;
-        release(&m);
+        test_mesh_free(&m);
     }
 }
 
