@@ -669,6 +669,35 @@ static bool song2c_parse_cut(song2c_reader *reader, song2c_song *parsed)
     return true;
 }
 
+static bool song2c_parse_section(song2c_reader *reader, song2c_song *parsed)
+{
+    if (!song2c_expect_arguments(reader, 2, "section NAME BAR, e.g. section journey 19"))
+        return false;
+    if (!parsed->bar_count)
+        return song2c_fail(reader, "'bars' must come before 'section'");
+    const char *name = reader->tokens[1];
+    long bar;
+    /* Sections carry the story's beat ids, which have hyphens: missing-mesh. */
+    char underscored[SONG2C_NAME_MAX] = "";
+    for (size_t i = 0; name[i] && i + 1 < sizeof underscored; i++)
+        underscored[i] = name[i] == '-' ? '_' : name[i];
+    if (strlen(name) >= SONG2C_NAME_MAX || !song2c_is_name(underscored))
+        return song2c_fail(reader, "section name '%s' is not a name (letters, digits, _, -)", name);
+    if (!song2c_parse_integer(reader->tokens[2], &bar) || bar < 0 || bar >= parsed->bar_count)
+        return song2c_fail(reader, "section bar '%s' is not a bar within 0..%d", reader->tokens[2],
+                           parsed->bar_count - 1);
+    int count = parsed->section_count;
+    if (count == SONG2C_MAX_SECTIONS)
+        return song2c_fail(reader, "more than %d sections", SONG2C_MAX_SECTIONS);
+    if (count && bar <= parsed->section_bars[count - 1])
+        return song2c_fail(reader, "section '%s' at bar %ld does not come after section '%s' at bar %d", name, bar,
+                           parsed->section_names[count - 1], parsed->section_bars[count - 1]);
+    snprintf(parsed->section_names[count], SONG2C_NAME_MAX, "%s", name);
+    parsed->section_bars[count] = (int)bar;
+    parsed->section_count++;
+    return true;
+}
+
 static bool song2c_parse_statement(song2c_reader *reader, song2c_song *parsed, bool *arranged)
 {
     const char *keyword = reader->tokens[0];
@@ -718,6 +747,8 @@ static bool song2c_parse_statement(song2c_reader *reader, song2c_song *parsed, b
                                    song_param_value(SONG_KIND_GAIN, 255), &parsed->master_gain);
     if (!strcmp(keyword, "cut"))
         return song2c_parse_cut(reader, parsed);
+    if (!strcmp(keyword, "section"))
+        return song2c_parse_section(reader, parsed);
     if (!strcmp(keyword, "sidechain")) {
         if (!song2c_expect_arguments(reader, 2, "sidechain TRACK SECONDS, e.g. sidechain kick 0.3"))
             return false;
@@ -745,7 +776,7 @@ static bool song2c_parse_statement(song2c_reader *reader, song2c_song *parsed, b
     return song2c_fail(
         reader,
         "unknown statement '%s' (tempo, bars, tracks, delay, reverb, master, sidechain, instrument, "
-        "pattern, arrange, cut)",
+        "pattern, arrange, cut, section)",
         keyword);
 }
 

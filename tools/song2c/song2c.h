@@ -41,6 +41,7 @@
 #define SONG2C_PATTERN_MAX_STEPS 1024
 #define SONG2C_MAX_CELLS 65535
 #define SONG2C_NO_NOTE (-1)
+#define SONG2C_MAX_SECTIONS 32
 
 typedef struct song2c_instrument {
     char name[SONG2C_NAME_MAX];
@@ -77,6 +78,12 @@ typedef struct song2c_song {
     uint8_t arrangement_bar[SONG_MAX_BARS][SONG_MAX_TRACKS];
     uint8_t bar_flags[SONG_MAX_BARS];
     int cell_count;
+    /* The score's own sections ("section journey 19"), in bar order: what
+       the music was written to, for tests that hold the story to it. They
+       are not written to the header: they change no sound. */
+    int section_count;
+    char section_names[SONG2C_MAX_SECTIONS][SONG2C_NAME_MAX];
+    int section_bars[SONG2C_MAX_SECTIONS];
 } song2c_song;
 
 /* Parses song text; path names it in messages and gives the symbol. On

@@ -272,6 +272,8 @@ static void song2c_rejects_malformed_songs_with_file_and_line(void **state)
         {"undefined_instrument.song", 7, "instrument 'flute' is not defined"},
         {"sidechain_unknown_track.song", 7, "sidechain track 'drums' is not one of the tracks"},
         {"delay_too_long.song", 4, "the delay is 529200 frames"},
+        {"section_out_of_order.song", 6, "section 'chorus' at bar 1 does not come after section 'verse' at bar 2"},
+        {"section_bar_out_of_range.song", 4, "section bar '4' is not a bar within 0..3"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
         char path[PATH_MAX_LENGTH], prefix[PATH_MAX_LENGTH + 16], error[SONG2C_ERROR_MAX];
