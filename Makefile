@@ -4,6 +4,8 @@
 #   make release    packed release only, with the size report; fails above 65,536 bytes
 #   make test       every unit and integration test; ends with "N passed, N failed"
 #   make bench      benchmarks (generators, textures, rendering)
+#   make mutate     puts deliberate bugs in a scratch copy one at a time and
+#                   prints how many the tests catch (tools/mutate/; not in CI)
 #   make play       the same as tools/play.sh: install what is missing, build, play
 #
 # Conventions that let a module add files without touching this Makefile:
@@ -81,7 +83,7 @@ endif
 DEV_OBJ := $(patsubst %.c,$(BUILD)/dev/%.o,$(LIB_SRC))
 REL_OBJ := $(patsubst %.c,$(BUILD)/rel/%.o,$(LIB_SRC))
 
-.PHONY: all dev release test bench play clean size
+.PHONY: all dev release test bench play clean size mutate
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -179,6 +181,9 @@ bench: all $(BENCH_BINS)
 	@for b in $(BENCH_BINS); do echo "== $$b"; $$b || exit 1; done
 
 size: release
+
+mutate: all
+	@sh tools/mutate/mutate.sh
 
 # ---------------------------------------------------------------- playing
 play:

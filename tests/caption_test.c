@@ -225,12 +225,16 @@ static void each_beat_shows_its_own_caption_in_its_language(void **state)
         }
         double own = line_mask_match(&masks[s->language][s->beat], white);
         free(white);
-        if (best_other > own - MARGIN_MIN)
+        bool other_shown = best_other >= MATCH_MIN && best_other > own - MARGIN_MIN;
+        if (other_shown)
             fail_msg("beat '%s' at %.2f s shows %s in the %s build (match %.2f, its own line %.2f)", id, s->seconds,
                      other, language, best_other, own);
         if (own < MATCH_MIN)
-            fail_msg("beat '%s' at %.2f s does not show its %s caption in full (match %.2f of 1)", id, s->seconds,
-                     language, own);
+            fail_msg("beat '%s' at %.2f s does not show its %s caption in full where captions go (match %.2f of 1)",
+                     id, s->seconds, language, own);
+        if (best_other > own - MARGIN_MIN)
+            fail_msg("beat '%s' at %.2f s shows its %s caption, but %s fits it almost as well (%.2f against %.2f)",
+                     id, s->seconds, language, other, best_other, own);
     }
 }
 

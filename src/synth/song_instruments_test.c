@@ -242,6 +242,13 @@ static bool is_pitched(const score_instrument *intent)
     return tone > 0 && intent->value[SONG_PARAM_NOISE] < 0.5 * tone;
 }
 
+/* Equal temperament from A-4 = 440 Hz, computed here rather than with the
+ * synth's own function so that a wrong tuning shows. */
+static double note_hz(double note)
+{
+    return 440 * pow(2, (note - 69) / 12);
+}
+
 /* The note a listener hears: the lowest oscillator's, the score's
  * oscillator 2 offset included. */
 static double heard_note(const score_instrument *intent, int note)
@@ -307,7 +314,7 @@ static void every_pitched_instrument_plays_its_scores_pitch(void **state)
         for (int k = 0; k < 2 && settle + k * 0.3 + (double)length / RATE <= audible; k++) {
             double start = settle + k * 0.3, centre = start + 0.5 * length / RATE;
             double expected = heard_note(intent, note) + slide * centre;
-            double expected_hz = synth_note_hz((float)expected);
+            double expected_hz = note_hz(expected);
             double hz = measure_hz(frames_of(start), length, expected_hz);
             /* A sliding note moves within the window: half of that is slack. */
             double slack = CENTS_TOLERANCE + intent->value[SONG_PARAM_VIBRATO] + fabs(slide) * 50 * length / RATE;
