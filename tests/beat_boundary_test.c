@@ -63,15 +63,10 @@ static int capture_boundaries(void **state)
         used += (size_t)snprintf(list + used, sizeof list - used,
                                  "--capture %s/boundary_%d.mkv --from %.6f --to %.6f\n", test_scratch_dir(), i,
                                  boundaries[i].seconds - 2.0 / FPS, boundaries[i].seconds + 3.5 / FPS);
-    char list_path[512];
-    snprintf(list_path, sizeof list_path, "%s/captures.txt", test_scratch_dir());
-    FILE *f = fopen(list_path, "w");
-    if (!f || fputs(list, f) < 0 || fclose(f))
-        return -1;
     static test_run run;
-    test_run_command(&run, "xargs -P 2 -L 1 %s/missing-mesh-dev --size %dx%d --fps %d <%s", test_build_dir(), WIDTH,
-                     HEIGHT, FPS, list_path);
-    remove(list_path);
+    char common[64];
+    snprintf(common, sizeof common, "--size %dx%d --fps %d", WIDTH, HEIGHT, FPS);
+    test_run_dev_lines(&run, common, list);
     if (run.status) {
         fprintf(stderr, "# capturing the beat boundaries failed: %s\n", run.err);
         return -1;

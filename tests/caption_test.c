@@ -138,15 +138,10 @@ static int render_shots(void **state)
     for (int i = 0; i < shot_count; i++)
         used += (size_t)snprintf(list + used, sizeof list - used, "--lang %s --still %.4f --out %s\n",
                                  language_codes[shots[i].language], shots[i].seconds, shots[i].path);
-    char list_path[512];
-    snprintf(list_path, sizeof list_path, "%s/stills.txt", test_scratch_dir());
-    FILE *f = fopen(list_path, "w");
-    if (!f || fputs(list, f) < 0 || fclose(f))
-        return -1;
     static test_run run;
-    test_run_command(&run, "xargs -P 2 -L 1 %s/missing-mesh-dev --size %dx%d <%s", test_build_dir(), WIDTH, HEIGHT,
-                     list_path);
-    remove(list_path);
+    char size[32];
+    snprintf(size, sizeof size, "--size %dx%d", WIDTH, HEIGHT);
+    test_run_dev_lines(&run, size, list);
     if (run.status) {
         fprintf(stderr, "# rendering the caption stills failed: %s\n", run.err);
         return -1;

@@ -84,6 +84,24 @@ static inline void test_run_command(test_run *run, const char *format, ...)
     remove(err_path);
 }
 
+/* Runs the dev build once per line of argument_lines (that line's
+ * arguments after the common ones), two at a time so both cores render:
+ * many stills or short captures cost little more than their share of one
+ * start-up each. Status 0 when every run succeeded. */
+static inline void test_run_dev_lines(test_run *run, const char *common, const char *argument_lines)
+{
+    char list_path[512];
+    snprintf(list_path, sizeof list_path, "%s/dev_lines.txt", test_scratch_dir());
+    FILE *f = fopen(list_path, "w");
+    if (!f || fputs(argument_lines, f) < 0 || fclose(f)) {
+        run->status = 1;
+        snprintf(run->err, sizeof run->err, "cannot write %s", list_path);
+        return;
+    }
+    test_run_command(run, "xargs -P 2 -L 1 %s/missing-mesh-dev %s <%s", test_build_dir(), common, list_path);
+    remove(list_path);
+}
+
 static inline int test_count_lines(const char *text)
 {
     int lines = 0;
