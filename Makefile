@@ -43,6 +43,10 @@ REL_LDFLAGS := -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
 	-Wl,-Map,$(BUILD)/rel/missing-mesh.map
 REL_LIBS   := -lSDL2 -lm
+# The release's own entry point (main_release.c) and its symbol versions
+# (release_abi.h) keep it runnable on glibc 2.17 and later.
+REL_CFLAGS  += -include src/main/release_abi.h
+REL_LDFLAGS += -nostartfiles
 
 # ---------------------------------------------------------------- sources
 ALL_SRC   := $(shell find src -name '*.c' | sort)

@@ -226,5 +226,5 @@ int player_run(const player_desc *desc)
     sys_audio_stop();
     film_gpu_free(&gpu);
     sys_close();
-    return 0;
+    return sys_quit_status();
 }

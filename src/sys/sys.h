@@ -55,7 +55,12 @@ typedef struct sys_input {
 } sys_input;
 
 sys_result sys_open(const sys_desc *desc);
+/* The release leaves the teardown to the OS (the process ends right after;
+ * the desktop's mode, input and gamma were never changed): a no-op there. */
 void sys_close(void);
+/* The process exit status a quit asks for: 128 + N after signal N
+ * (SIGTERM, SIGINT), 0 otherwise. The release exits on a signal at once. */
+int sys_quit_status(void);
 void *sys_gl_proc(const char *name);
 void sys_drawable_size(int *width, int *height);
 void sys_swap(void);

@@ -2,6 +2,10 @@
 #include "sys/sys.h"
 
 #include <SDL.h>
+#include <string.h>
+
+#include "config.h"
+#include "sys/sdl/sys_sdl_quit.h"
 
 static struct {
     SDL_Window *window;
@@ -12,6 +16,7 @@ static struct {
     void *audio_user;
     uint64_t start_counter;
     uint64_t counter_hz;
+    bool quit_watched;  /* the release's watcher thread owns the event queue */
 } sys;
 
 static bool sys_has_display(void)
@@ -24,9 +29,22 @@ static bool sys_has_display(void)
     return SDL_getenv("DISPLAY") || SDL_getenv("WAYLAND_DISPLAY");
 }
 
+/* SDL falls back to drivers that show nothing on a screen when the named
+ * display cannot be reached (DISPLAY=:77 with no server): unless the user
+ * asked for one of them by name, that is no display. */
+static bool sys_driver_shows_nothing(void)
+{
+    const char *chosen = SDL_getenv("SDL_VIDEODRIVER");
+    const char *driver = SDL_GetCurrentVideoDriver();
+    if (chosen && chosen[0])
+        return false;
+    return !driver || !strcmp(driver, "offscreen") || !strcmp(driver, "dummy") || !strcmp(driver, "evdev");
+}
+
 sys_result sys_open(const sys_desc *desc)
 {
-    if (!sys_has_display() || SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0)
+    sys_quit_catch_signals();
+    if (!sys_has_display() || SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0 || sys_driver_shows_nothing())
         return SYS_NO_DISPLAY;
 
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
@@ -59,11 +77,14 @@ sys_result sys_open(const sys_desc *desc)
         SDL_ShowCursor(SDL_DISABLE);
     sys.counter_hz = SDL_GetPerformanceFrequency();
     sys.start_counter = SDL_GetPerformanceCounter();
+    sys.quit_watched = sys_quit_watch_start();
     return SYS_OK;
 }
 
 void sys_close(void)
 {
+    if (!MM_DEV)
+        return;
     sys_audio_stop();
     if (sys.context)
         SDL_GL_DeleteContext(sys.context);
@@ -107,19 +128,14 @@ static sys_key sys_key_from_sdl(SDL_Keycode code)
 
 sys_input sys_poll(void)
 {
-    sys_input input = {0};
+    sys_input input = {.quit = sys_quit_signal() != 0};
     SDL_Event event;
-    while (SDL_PollEvent(&event)) {
-        if (event.type == SDL_QUIT)
-            input.quit = true;  /* window close, Alt-F4 via the WM, SIGTERM, SIGINT */
+    while (!sys.quit_watched && SDL_PollEvent(&event)) {
+        if (sys_quit_is_event(&event))
+            input.quit = true;
         if (event.type != SDL_KEYDOWN)
             continue;
-        SDL_Keycode code = event.key.keysym.sym;
-        /* Alt-F4 is checked here too: a fullscreen window may not have a
-         * window manager that turns it into a close request. */
-        if (code == SDLK_ESCAPE || (code == SDLK_F4 && (event.key.keysym.mod & KMOD_ALT)))
-            input.quit = true;
-        sys_key key = sys_key_from_sdl(code);
+        sys_key key = sys_key_from_sdl(event.key.keysym.sym);
         if (key != SYS_KEY_NONE && input.key_count < SYS_MAX_KEYS_PER_POLL)
             input.keys[input.key_count++] = key;
     }
