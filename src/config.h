@@ -12,11 +12,18 @@
 #define MM_DEV 1
 #endif
 
+/* Every error line of a program starts with its own name. */
+#if MM_DEV
+#define MM_ERROR_PREFIX "missing-mesh-dev: "
+#else
+#define MM_ERROR_PREFIX "missing-mesh: "
+#endif
+
 /* Dev-only diagnostics. In the release build the message strings vanish with
  * the call, which is where a size-limited intro saves its error texts. */
 #if MM_DEV
 #include <stdio.h>
-#define MM_LOG(...) (fprintf(stderr, "missing-mesh: " __VA_ARGS__), fputc('\n', stderr))
+#define MM_LOG(...) (fprintf(stderr, MM_ERROR_PREFIX __VA_ARGS__), fputc('\n', stderr))
 #else
 #define MM_LOG(...) ((void)0)
 #endif

@@ -48,6 +48,19 @@ static void malformed_arguments_exit_2_with_a_message(void **state)
         {"--lang de", "de"},
         {"--wav a.wav --fps 30", "--fps"},
         {"--wav a.wav --capture b.mp4", "combined"},
+        /* Plain decimal numbers only: no hex, sign, exponent, blank or
+         * bare point. */
+        {"--still 0x10 --out a.png", "0x10"},
+        {"--start -0", "-0"},
+        {"--start +5", "+5"},
+        {"--start 1e1", "1e1"},
+        {"--start .5", ".5"},
+        {"--start 5.", "5."},
+        {"--start ' 5'", " 5"},
+        {"--start inf", "inf"},
+        {"--capture f.mp4 --fps +30", "+30"},
+        {"--capture f.mp4 --fps 0x1e", "0x1e"},
+        {"--capture f.mp4 --fps ' 30'", " 30"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         run_dev(cases[i].arguments);
@@ -61,6 +74,7 @@ static void malformed_arguments_exit_2_with_a_message(void **state)
         memcpy(first_line, run.err, (size_t)(newline - run.err) < sizeof first_line - 1
                                         ? (size_t)(newline - run.err) : sizeof first_line - 1);
         assert_non_null(strstr(first_line, cases[i].message_mentions));
+        assert_int_equal(strncmp(first_line, "missing-mesh-dev: ", 18), 0);
         assert_non_null(strstr(run.err, "usage:"));
         assert_int_equal(run.out[0], 0);
     }
@@ -112,6 +126,33 @@ static void wav_writes_the_requested_span_of_the_soundtrack(void **state)
     assert_int_equal(bytes, 44 + (long)(2.5 * 44100) * 4);
 }
 
+static void plain_decimal_seconds_are_accepted(void **state)
+{
+    static char path[256], arguments[512];
+    snprintf(path, sizeof path, "/tmp/mm-wav-%d.wav", (int)getpid());
+    snprintf(arguments, sizeof arguments, "--wav %s --from 007 --to 7.25", path);
+    run_dev(arguments);
+    remove(path);
+    assert_int_equal(run.status, 0);
+}
+
+static void every_error_line_carries_the_dev_prefix(void **state)
+{
+    /* Failures past the command line, from the still and WAV writers. */
+    static const char *const failing[] = {
+        "--still 1 --size 64x36 --out /nonexistent-dir/frame.png",
+        "--wav /nonexistent-dir/song.wav --from 1 --to 2",
+    };
+    for (size_t i = 0; i < sizeof failing / sizeof failing[0]; i++) {
+        run_dev(failing[i]);
+        if (run.status == 0 || strncmp(run.err, "missing-mesh-dev: ", 18) != 0)
+            print_error("'%s': status %d, stderr: %s\n", failing[i], run.status, run.err);
+        assert_true(run.status != 0);
+        assert_int_equal(test_count_lines(run.err), 1);
+        assert_int_equal(strncmp(run.err, "missing-mesh-dev: ", 18), 0);
+    }
+}
+
 static void timeline_lists_beats_with_increasing_times(void **state)
 {
     run_dev("--timeline");
@@ -144,6 +185,8 @@ int main(void)
         cmocka_unit_test(timeline_lists_beats_with_increasing_times),
         cmocka_unit_test(object_list_names_objects_that_render),
         cmocka_unit_test(wav_writes_the_requested_span_of_the_soundtrack),
+        cmocka_unit_test(plain_decimal_seconds_are_accepted),
+        cmocka_unit_test(every_error_line_carries_the_dev_prefix),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }

@@ -41,7 +41,7 @@ static double seconds_now(void)
 
 static int capture_fail(const char *what, const char *detail)
 {
-    fprintf(stderr, "missing-mesh-dev: %s%s%s\n", what, detail ? ": " : "", detail ? detail : "");
+    fprintf(stderr, MM_ERROR_PREFIX "%s%s%s\n", what, detail ? ": " : "", detail ? detail : "");
     return 1;
 }
 
@@ -215,7 +215,7 @@ int capture_run(const capture_desc *desc)
         show_progress(k, frames, started, 1);
         if (capture_signal) {
             status = 128 + capture_signal;
-            fprintf(stderr, "missing-mesh-dev: capture interrupted; nothing written to %s\n", desc->path);
+            fprintf(stderr, MM_ERROR_PREFIX "capture interrupted; nothing written to %s\n", desc->path);
         } else if (k < frames || !WIFEXITED(ffmpeg_status) || WEXITSTATUS(ffmpeg_status) != 0) {
             capture_fail("ffmpeg failed; nothing written to", desc->path);
         } else if (rename(part_path, desc->path) != 0) {

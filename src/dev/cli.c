@@ -30,12 +30,33 @@ const char cli_usage[] =
     "  --lang en|cs           the captions' language (default en)\n"
     "keys while playing: Esc quits, Space pauses, Left/Right seek 5 s, Down/Up seek 30 s, Home restarts\n";
 
+/* Digits with an optional fraction and nothing else: strtod alone would
+ * also take signs, exponents, hex floats, "inf" and leading blanks. */
+static bool is_plain_decimal(const char *text, bool fraction_allowed)
+{
+    const char *digits = text;
+    while (*text >= '0' && *text <= '9')
+        text++;
+    if (text == digits)
+        return false;
+    if (*text == '.' && fraction_allowed) {
+        digits = ++text;
+        while (*text >= '0' && *text <= '9')
+            text++;
+        if (text == digits)
+            return false;
+    }
+    return *text == 0;
+}
+
 static bool parse_seconds(const char *text, double limit, double *out)
 {
+    if (!is_plain_decimal(text, true))
+        return false;
     char *end = 0;
     errno = 0;
     double value = strtod(text, &end);
-    if (errno || end == text || *end || !isfinite(value) || value < 0 || value > limit)
+    if (errno || *end || !isfinite(value) || value > limit)
         return false;
     *out = value;
     return true;
@@ -71,6 +92,8 @@ static bool ends_with(const char *text, const char *suffix)
 
 static bool parse_fps(const char *text, int *out)
 {
+    if (!is_plain_decimal(text, false))
+        return false;
     char *end = 0;
     errno = 0;
     long value = strtol(text, &end, 10);

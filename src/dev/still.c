@@ -45,7 +45,7 @@ int still_write_png(const char *path, int width, int height, const uint8_t *rgba
     if (stbi_write_png(temporary, width, height, 4, rgba, width * 4) && !rename(temporary, path))
         return 0;
     remove(temporary);
-    fprintf(stderr, "missing-mesh: cannot write %s\n", path);
+    fprintf(stderr, MM_ERROR_PREFIX "cannot write %s\n", path);
     return 1;
 }
 

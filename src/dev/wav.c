@@ -46,13 +46,13 @@ static bool wav_open(wav_file *wav, const char *path, int64_t frames, int sample
     wav->path = path;
     wav->failed = false;
     if (frames < 0 || data_bytes > UINT32_MAX - WAV_HEADER_BYTES) {
-        fprintf(stderr, "missing-mesh: %s: too long for a WAV file\n", path);
+        fprintf(stderr, MM_ERROR_PREFIX "%s: too long for a WAV file\n", path);
         return false;
     }
     snprintf(wav->temporary, sizeof wav->temporary, "%s.part", path);
     wav->file = fopen(wav->temporary, "wb");
     if (!wav->file) {
-        fprintf(stderr, "missing-mesh: cannot write %s\n", path);
+        fprintf(stderr, MM_ERROR_PREFIX "cannot write %s\n", path);
         return false;
     }
     uint8_t header[WAV_HEADER_BYTES];
@@ -95,7 +95,7 @@ static int wav_close(wav_file *wav)
     bool closed = fclose(wav->file) == 0;
     if (wav->failed || !closed || rename(wav->temporary, wav->path)) {
         remove(wav->temporary);
-        fprintf(stderr, "missing-mesh: cannot write %s\n", wav->path);
+        fprintf(stderr, MM_ERROR_PREFIX "cannot write %s\n", wav->path);
         return 1;
     }
     return 0;

@@ -22,7 +22,7 @@
 
 void player_say(const char *message)
 {
-    fputs("missing-mesh: ", stderr);
+    fputs(MM_ERROR_PREFIX, stderr);
     fputs(message, stderr);
     fputc('\n', stderr);
 }

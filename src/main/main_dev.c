@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "config.h"
 #include "dev/capture.h"
 #include "dev/cli.h"
 #include "dev/contact_sheet.h"
@@ -19,7 +20,7 @@ int main(int argc, char **argv)
     char error[512];
     double film_seconds = (double)film_end_us() * 1e-6;
     if (cli_parse(argc, argv, film_seconds, &options, error, sizeof error) != CLI_OK) {
-        fprintf(stderr, "missing-mesh-dev: %s\n%s", error, cli_usage);
+        fprintf(stderr, MM_ERROR_PREFIX "%s\n%s", error, cli_usage);
         return CLI_ERROR;
     }
     if (options.language)
@@ -28,7 +29,7 @@ int main(int argc, char **argv)
     if (options.object && options.action != CLI_OBJECT_LIST) {
         object = film_object_find(options.object);
         if (object < 0) {
-            fprintf(stderr, "missing-mesh-dev: --object '%s': no such object (--object list shows them)\n%s",
+            fprintf(stderr, MM_ERROR_PREFIX "--object '%s': no such object (--object list shows them)\n%s",
                     options.object, cli_usage);
             return CLI_ERROR;
         }

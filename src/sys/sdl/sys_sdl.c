@@ -32,19 +32,22 @@ static bool sys_has_display(void)
 /* SDL falls back to drivers that show nothing on a screen when the named
  * display cannot be reached (DISPLAY=:77 with no server): unless the user
  * asked for one of them by name, that is no display. */
-static bool sys_driver_shows_nothing(void)
+static bool sys_driver_shows_nothing(bool named)
 {
-    const char *chosen = SDL_getenv("SDL_VIDEODRIVER");
     const char *driver = SDL_GetCurrentVideoDriver();
-    if (chosen && chosen[0])
-        return false;
-    return !driver || !strcmp(driver, "offscreen") || !strcmp(driver, "dummy") || !strcmp(driver, "evdev");
+    return !named && (!driver || !strcmp(driver, "offscreen") || !strcmp(driver, "dummy") || !strcmp(driver, "evdev"));
 }
 
 sys_result sys_open(const sys_desc *desc)
 {
     sys_quit_catch_signals();
-    if (!sys_has_display() || SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0 || sys_driver_shows_nothing())
+    const char *named = SDL_getenv("SDL_VIDEODRIVER");
+    bool driver_named = named && named[0];
+    /* DISPLAY names an X server: use it or nothing. Going on to Wayland
+     * after a dead X server makes libwayland print a line of its own. */
+    if (!driver_named && SDL_getenv("DISPLAY"))
+        SDL_setenv("SDL_VIDEODRIVER", "x11", 1);
+    if (!sys_has_display() || SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0 || sys_driver_shows_nothing(driver_named))
         return SYS_NO_DISPLAY;
 
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
