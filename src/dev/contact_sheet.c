@@ -38,6 +38,8 @@ static int plan_tiles(sheet_tile *tiles)
     return count;
 }
 
+/* Into the bound tile target, from its top edge down, on the sheet's
+ * background: the band that goes above the tile's picture. */
 static void draw_label(const film_gpu *gpu, const sheet_tile *tile)
 {
     char label[64];
@@ -46,12 +48,24 @@ static void draw_label(const film_gpu *gpu, const sheet_tile *tile)
         label[n++] = (char)toupper((unsigned char)*id);
     label[n] = 0;
     const float shadow[4] = {0, 0, 0, 0.85f}, ink[4] = {1, 1, 0.75f, 1};
-    const float scale = 2, x = 8, y = 6;
+    const float scale = 2, x = 8, y = 3;
     glViewport(0, 0, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(CONTACT_SHEET_BACKGROUND / 255.0f, CONTACT_SHEET_BACKGROUND / 255.0f,
+                 CONTACT_SHEET_BACKGROUND / 255.0f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
     text_draw(&gpu->text, label, x + 1, y + 1, scale, FONT_ALIGN_LEFT, shadow, CONTACT_SHEET_TILE_WIDTH,
               CONTACT_SHEET_TILE_HEIGHT);
     text_draw(&gpu->text, label, x, y, scale, FONT_ALIGN_LEFT, ink, CONTACT_SHEET_TILE_WIDTH,
               CONTACT_SHEET_TILE_HEIGHT);
+}
+
+/* The first `rows` rows of a tile-sized image onto the sheet at (x0, y0). */
+static void copy_rows(uint8_t *sheet, int sheet_width, int x0, int y0, const uint8_t *tile_pixels, int rows)
+{
+    for (int y = 0; y < rows; y++)
+        memcpy(sheet + ((size_t)(y0 + y) * sheet_width + x0) * 4,
+               tile_pixels + (size_t)y * CONTACT_SHEET_TILE_WIDTH * 4, CONTACT_SHEET_TILE_WIDTH * 4);
 }
 
 int contact_sheet_render(const char *png_path)
@@ -60,7 +74,8 @@ int contact_sheet_render(const char *png_path)
     int count = plan_tiles(tiles);
     int rows = (count + CONTACT_SHEET_COLUMNS - 1) / CONTACT_SHEET_COLUMNS;
     int width = CONTACT_SHEET_COLUMNS * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
-    int height = rows * (CONTACT_SHEET_TILE_HEIGHT + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
+    const int cell_height = CONTACT_SHEET_LABEL_HEIGHT + CONTACT_SHEET_TILE_HEIGHT;
+    int height = rows * (cell_height + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
     static film_gpu gpu;
     static film_world world;
     gfx_target target;
@@ -78,14 +93,16 @@ int contact_sheet_render(const char *png_path)
             int64_t t_us = llround(tiles[i].seconds * 1e6);
             film_world_advance(&world, t_us);
             film_draw(&gpu, &world, t_us, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
+            int x0 = CONTACT_SHEET_MARGIN + (i % CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
+            int y0 = CONTACT_SHEET_MARGIN + (i / CONTACT_SHEET_COLUMNS) * (cell_height + CONTACT_SHEET_MARGIN);
+            /* The picture, then the label rendered alone for the band. */
+            gfx_target_read(&target, tile_pixels);
+            copy_rows(sheet, width, x0, y0 + CONTACT_SHEET_LABEL_HEIGHT, tile_pixels, CONTACT_SHEET_TILE_HEIGHT);
+            glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
             draw_label(&gpu, &tiles[i]);
             gfx_target_read(&target, tile_pixels);
+            copy_rows(sheet, width, x0, y0, tile_pixels, CONTACT_SHEET_LABEL_HEIGHT);
             glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-            int x0 = CONTACT_SHEET_MARGIN + (i % CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
-            int y0 = CONTACT_SHEET_MARGIN + (i / CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_HEIGHT + CONTACT_SHEET_MARGIN);
-            for (int y = 0; y < CONTACT_SHEET_TILE_HEIGHT; y++)
-                memcpy(sheet + ((size_t)(y0 + y) * width + x0) * 4,
-                       tile_pixels + (size_t)y * CONTACT_SHEET_TILE_WIDTH * 4, CONTACT_SHEET_TILE_WIDTH * 4);
         }
         gfx_target_free(&target);
         status = still_write_png(png_path, width, height, sheet);
