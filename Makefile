@@ -170,6 +170,11 @@ $(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a
 		$(filter-out %_test.c %/main.c,$(wildcard $(dir $<)*.c)) \
 		$(BUILD)/dev/libmm.a -lcmocka $(DEV_LIBS)
 
+# The quit test and benchmark drive the release's window as a user would
+# (keys, a close request), through Xlib.
+$(BUILD)/tests/tests/quit_test $(BUILD)/bench/bench_quit: DEV_LIBS += -lX11
+$(BUILD)/tests/tests/quit_test: tests/release_driver.h
+
 test: all $(TEST_BINS) $(TOOLS)
 	@sh tests/run.sh $(TEST_BINS)
 
