@@ -79,6 +79,7 @@ static inline bool driver_screen_start(driver_screen *screen, int width, int hei
     char fd_text[16], geometry[32];
     snprintf(fd_text, sizeof fd_text, "%d", fds[1]);
     snprintf(geometry, sizeof geometry, "%dx%dx24", width, height);
+    fflush(0);  /* the child must not write out the parent's buffered output */
     screen->server = fork();
     if (screen->server == 0) {
         close(fds[0]);
@@ -121,6 +122,7 @@ static inline void driver_release_start(driver_run *run, const driver_screen *sc
 {
     run->window = 0;
     run->status = -1;
+    fflush(0);
     run->pid = fork();
     if (run->pid == 0) {
         setpgid(0, 0);

@@ -1,7 +1,9 @@
 /* The packed release as a party organiser meets it: at most 65,536 bytes,
  * runs under dash, plays the film at its real pace and exits 0, says so in
- * one line when there is no display, quits on SIGTERM, and unpacks past a
- * noexec /tmp without leaving files behind.
+ * one line when there is no display (none at all, or a DISPLAY with no
+ * server behind it), when xz or SDL2 is missing, ends on SIGTERM with
+ * status 143 as shells report it, and unpacks past a noexec /tmp without
+ * leaving files behind. tests/quit_test.c times every way to quit.
  *
  * Windows come from Xvfb (xvfb-run); MM_FILM_END shortens the film. */
 #include "test_util.h"
@@ -103,8 +105,88 @@ static void sigterm_quits_the_release_at_once(void **state)
     /* The full-length film, stopped after a few seconds. */
     test_run_command(&run, XVFB " sh -c '" STUB_ENV " SDL_AUDIODRIVER=dummy dash %s & p=$!; sleep 3; "
                            "kill -TERM $p; wait $p'", unpack_dir(), release_path());
-    assert_int_equal(run.status, 0);
+    /* 128 + SIGTERM, as a shell reports a death by the signal. */
+    assert_int_equal(run.status, 143);
     assert_true(run.seconds < 3 + 10);
+    assert_int_equal(entries_in(unpack_dir()), 0);
+}
+
+/* A display number no X server listens on (no socket, no lock). */
+static int unused_display_number(void)
+{
+    for (int n = 77;; n++) {
+        char socket_path[64], lock_path[64];
+        snprintf(socket_path, sizeof socket_path, "/tmp/.X11-unix/X%d", n);
+        snprintf(lock_path, sizeof lock_path, "/tmp/.X%d-lock", n);
+        if (access(socket_path, F_OK) != 0 && access(lock_path, F_OK) != 0)
+            return n;
+    }
+}
+
+static void a_display_with_no_server_is_no_display(void **state)
+{
+    /* SDL would fall back to its offscreen driver and play unseen. */
+    test_run_command(&run, "env -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER DISPLAY=:%d SDL_AUDIODRIVER=dummy " STUB_ENV
+                           " dash %s",
+                     unused_display_number(), unpack_dir(), release_path());
+    assert_int_equal(run.status, 1);
+    assert_int_equal(test_count_lines(run.err), 1);
+    assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
+    assert_non_null(strstr(run.err, "no display"));
+    assert_true(run.seconds < 2.0);
+    assert_int_equal(entries_in(unpack_dir()), 0);
+}
+
+static void a_video_driver_named_by_the_user_is_honoured(void **state)
+{
+    /* Tests drive the platform layer with SDL's offscreen driver. */
+    test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY SDL_VIDEODRIVER=offscreen MM_FILM_END=0.5 "
+                           "SDL_AUDIODRIVER=dummy " STUB_ENV " dash %s",
+                     unpack_dir(), release_path());
+    if (run.status != 0)
+        print_error("status %d: %s\n", run.status, run.err);
+    assert_int_equal(run.status, 0);
+    assert_null(strstr(run.err, "no display"));
+}
+
+static void without_xz_it_says_so_once(void **state)
+{
+    /* A PATH with the shell tools the stub uses, but no xz or lzcat. */
+    char bin[512];
+    snprintf(bin, sizeof bin, "%s/bin", test_scratch_dir());
+    static test_run setup_run;
+    test_run_command(&setup_run, "mkdir -p %s && for t in tail mktemp chmod rm cat; do ln -sf \"$(command -v $t)\" %s/; done",
+                     bin, bin);
+    assert_int_equal(setup_run.status, 0);
+    test_run_command(&run, STUB_ENV " PATH=%s %s %s", unpack_dir(), bin, "/bin/dash", release_path());
+    test_run_command(&setup_run, "rm -rf %s", bin);
+    assert_int_equal(run.status, 1);
+    assert_int_equal(test_count_lines(run.err), 1);
+    assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
+    assert_non_null(strstr(run.err, "xz"));
+    assert_null(strstr(run.err, "not found"));
+    assert_int_equal(entries_in(unpack_dir()), 0);
+}
+
+static void without_sdl2_it_says_so_in_one_line(void **state)
+{
+    /* A private mount namespace hides the library behind an empty file;
+     * machines that refuse namespaces skip the test. */
+    static test_run library;
+    test_run_command(&library, "ldconfig -p | awk '/libSDL2-2.0.so.0 / {print $NF; exit}'");
+    library.out[strcspn(library.out, "\n")] = 0;
+    if (!library.out[0])
+        skip();
+    static test_run probe;
+    test_run_command(&probe, "unshare -m sh -c 'mount --bind /dev/null %s'", library.out);
+    if (probe.status != 0)
+        skip();
+    test_run_command(&run, "unshare -m sh -c 'mount --bind /dev/null %s && " STUB_ENV " DISPLAY=:0 dash %s'",
+                     library.out, unpack_dir(), release_path());
+    assert_int_equal(run.status, 1);
+    assert_int_equal(test_count_lines(run.err), 1);
+    assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
+    assert_non_null(strstr(run.err, "SDL2"));
     assert_int_equal(entries_in(unpack_dir()), 0);
 }
 
@@ -135,6 +217,10 @@ int main(void)
         cmocka_unit_test(release_without_an_audio_device_plays_silently),
         cmocka_unit_test(release_without_a_display_says_so_and_fails),
         cmocka_unit_test(sigterm_quits_the_release_at_once),
+        cmocka_unit_test(a_display_with_no_server_is_no_display),
+        cmocka_unit_test(a_video_driver_named_by_the_user_is_honoured),
+        cmocka_unit_test(without_xz_it_says_so_once),
+        cmocka_unit_test(without_sdl2_it_says_so_in_one_line),
         cmocka_unit_test(release_unpacks_past_a_noexec_temporary_directory),
     };
     int failed = cmocka_run_group_tests(tests, 0, 0);
