@@ -2,7 +2,8 @@
  * window manager: Escape, Alt-F4, a window close request, SIGTERM and SIGINT
  * end it within QUIT_LIMIT_MS of the event with the status a shell expects;
  * SIGKILL and SIGQUIT, to the process or its group, leave within a second
- * no process of ours and no file of ours in any place the stub unpacks to.
+ * no process of ours and no file of ours in any place the stub unpacks to,
+ * and a SIGTERM at any moment of the start-up leaves no file either.
  * The goal is < 100 ms (bench/bench_quit.c measures it); the limit here is
  * a regression guard that a loaded machine cannot trip. */
 #include "test_util.h"
@@ -22,20 +23,6 @@
 
 static driver_screen screen;
 
-static const char *release_path(void)
-{
-    static char path[512];
-    snprintf(path, sizeof path, "%s/missing-mesh", test_build_dir());
-    return path;
-}
-
-static const char *unpack_dir(void)
-{
-    static char dir[512];
-    snprintf(dir, sizeof dir, "%s/unpack", test_scratch_dir());
-    mkdir(dir, 0700);
-    return dir;
-}
 
 /* The places the stub may unpack to, besides TMPDIR (which is ours). */
 static const char *const shared_temp_places[] = {"/tmp", "/var/tmp", "/dev/shm", "."};
@@ -84,7 +71,7 @@ static void each_way_to_quit_ends_the_release_at_once_with_its_status(void **sta
     static const int expected_status[DRIVER_METHOD_COUNT] = {0, 0, 0, 128 + SIGTERM, 128 + SIGINT};
     for (int method = 0; method < DRIVER_METHOD_COUNT; method++) {
         driver_run run;
-        driver_release_start(&run, &screen, release_path(), unpack_dir());
+        driver_release_start(&run, &screen, test_release_path(), test_unpack_dir());
         if (!driver_wait_for_window(&run, &screen, SETTLE_S))
             fail_msg("%s: the release's window never appeared (status %d)", driver_method_names[method], run.status);
         double ms = driver_quit(&run, &screen, method);
@@ -108,7 +95,7 @@ static void killing_the_stub_leaves_no_process_and_no_file(void **state)
         for (size_t p = 0; p < SHARED_TEMP_PLACES; p++)
             list_unpacked_files(shared_temp_places[p], &before[p]);
         driver_run run;
-        driver_release_start(&run, &screen, release_path(), unpack_dir());
+        driver_release_start(&run, &screen, test_release_path(), test_unpack_dir());
         if (!driver_wait_for_window(&run, &screen, SETTLE_S))
             fail_msg("the release's window never appeared (status %d)", run.status);
         kill(killings[i].whole_group ? -run.pid : run.pid, killings[i].signal_number);
@@ -122,7 +109,7 @@ static void killing_the_stub_leaves_no_process_and_no_file(void **state)
                      killings[i].whole_group ? "group" : "stub", KILL_LIMIT_S);
         }
         static name_list ours;
-        list_unpacked_files(unpack_dir(), &ours);
+        list_unpacked_files(test_unpack_dir(), &ours);
         if (ours.count)
             fail_msg("signal %d: %s left in TMPDIR", killings[i].signal_number, ours.names[0]);
         for (size_t p = 0; p < SHARED_TEMP_PLACES; p++) {
@@ -135,14 +122,38 @@ static void killing_the_stub_leaves_no_process_and_no_file(void **state)
     }
 }
 
+static void sigterm_while_unpacking_or_starting_leaves_no_file(void **state)
+{
+    /* Moments inside the unpack, the probe run, the exec and the
+     * program's start; each ends the process with no file left. */
+    static const double delays_s[] = {0.0, 0.005, 0.01, 0.02, 0.03, 0.05, 0.08, 0.12};
+    for (size_t i = 0; i < sizeof delays_s / sizeof delays_s[0]; i++) {
+        driver_run run;
+        driver_release_start(&run, &screen, test_release_path(), test_unpack_dir());
+        driver_sleep_s(delays_s[i]);
+        kill(run.pid, SIGTERM);
+        if (!driver_wait_exit(&run, KILL_LIMIT_S)) {
+            kill(-run.pid, SIGKILL);
+            driver_wait_exit(&run, DRIVER_EXIT_TIMEOUT_S);
+            fail_msg("SIGTERM after %.3f s: still running after %.1f s", delays_s[i], KILL_LIMIT_S);
+        }
+        static name_list ours;
+        list_unpacked_files(test_unpack_dir(), &ours);
+        if (ours.count)
+            fail_msg("SIGTERM after %.3f s: %s left in TMPDIR", delays_s[i], ours.names[0]);
+        assert_int_equal(run.status, 128 + SIGTERM);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(each_way_to_quit_ends_the_release_at_once_with_its_status),
         cmocka_unit_test(killing_the_stub_leaves_no_process_and_no_file),
+        cmocka_unit_test(sigterm_while_unpacking_or_starting_leaves_no_file),
     };
     int failed = cmocka_run_group_tests(tests, setup, teardown);
-    rmdir(unpack_dir());
+    rmdir(test_unpack_dir());
     rmdir(test_scratch_dir());
     return failed;
 }

@@ -14,21 +14,6 @@
 
 static test_run run;
 
-static const char *release_path(void)
-{
-    static char path[512];
-    snprintf(path, sizeof path, "%s/missing-mesh", test_build_dir());
-    return path;
-}
-
-/* A private temporary directory for the stub, so leftovers can be seen. */
-static const char *unpack_dir(void)
-{
-    static char dir[512];
-    snprintf(dir, sizeof dir, "%s/unpack", test_scratch_dir());
-    mkdir(dir, 0700);
-    return dir;
-}
 
 static int entries_in(const char *dir)
 {
@@ -44,7 +29,7 @@ static int entries_in(const char *dir)
 static void packed_release_fits_in_64_kib(void **state)
 {
     struct stat info;
-    assert_int_equal(stat(release_path(), &info), 0);
+    assert_int_equal(stat(test_release_path(), &info), 0);
     assert_true(info.st_size <= SIZE_LIMIT);
     assert_true(info.st_size > 1024);  /* a real program, not an empty stub */
     assert_true(info.st_mode & S_IXUSR);
@@ -53,15 +38,15 @@ static void packed_release_fits_in_64_kib(void **state)
 static void release_plays_a_short_film_to_the_end_under_dash(void **state)
 {
     const double film_seconds = 2.0;
-    test_run_command(&run, XVFB " " STUB_ENV " MM_FILM_END=%g SDL_AUDIODRIVER=dummy dash %s", unpack_dir(),
-                     film_seconds, release_path());
+    test_run_command(&run, XVFB " " STUB_ENV " MM_FILM_END=%g SDL_AUDIODRIVER=dummy dash %s", test_unpack_dir(),
+                     film_seconds, test_release_path());
     if (run.status != 0)
         print_error("status %d: %s\n", run.status, run.err);
     assert_int_equal(run.status, 0);
     /* Real time: not faster than the film, and not stuck. */
     assert_true(run.seconds >= film_seconds);
     assert_true(run.seconds < film_seconds + 30);
-    assert_int_equal(entries_in(unpack_dir()), 0);
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
 static void release_plays_the_whole_film_and_ends_by_itself(void **state)
@@ -71,19 +56,19 @@ static void release_plays_the_whole_film_and_ends_by_itself(void **state)
     test_run_command(&length, "%s/missing-mesh-dev --timeline | tail -n 1", test_build_dir());
     double film_seconds = atof(length.out);
     assert_true(film_seconds > 120 && film_seconds < 240);
-    test_run_command(&run, XVFB " " STUB_ENV " SDL_AUDIODRIVER=dummy dash %s", unpack_dir(), release_path());
+    test_run_command(&run, XVFB " " STUB_ENV " SDL_AUDIODRIVER=dummy dash %s", test_unpack_dir(), test_release_path());
     if (run.status != 0)
         print_error("status %d: %s\n", run.status, run.err);
     assert_int_equal(run.status, 0);
     assert_true(run.seconds >= film_seconds);
     assert_true(run.seconds < film_seconds + 60);
-    assert_int_equal(entries_in(unpack_dir()), 0);
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
 static void release_without_an_audio_device_plays_silently(void **state)
 {
-    test_run_command(&run, XVFB " " STUB_ENV " MM_FILM_END=1 SDL_AUDIODRIVER=no-such-driver dash %s", unpack_dir(),
-                     release_path());
+    test_run_command(&run, XVFB " " STUB_ENV " MM_FILM_END=1 SDL_AUDIODRIVER=no-such-driver dash %s", test_unpack_dir(),
+                     test_release_path());
     assert_int_equal(run.status, 0);
     assert_non_null(strstr(run.err, "playing silently"));
     assert_true(run.seconds >= 1.0);
@@ -92,23 +77,23 @@ static void release_without_an_audio_device_plays_silently(void **state)
 static void release_without_a_display_says_so_and_fails(void **state)
 {
     test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " STUB_ENV " dash %s",
-                     unpack_dir(), release_path());
+                     test_unpack_dir(), test_release_path());
     /* The program's own status comes through the stub. */
     assert_int_equal(run.status, 1);
     assert_int_equal(test_count_lines(run.err), 1);
     assert_non_null(strstr(run.err, "no display"));
-    assert_int_equal(entries_in(unpack_dir()), 0);
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
 static void sigterm_quits_the_release_at_once(void **state)
 {
     /* The full-length film, stopped after a few seconds. */
     test_run_command(&run, XVFB " sh -c '" STUB_ENV " SDL_AUDIODRIVER=dummy dash %s & p=$!; sleep 3; "
-                           "kill -TERM $p; wait $p'", unpack_dir(), release_path());
+                           "kill -TERM $p; wait $p'", test_unpack_dir(), test_release_path());
     /* 128 + SIGTERM, as a shell reports a death by the signal. */
     assert_int_equal(run.status, 143);
     assert_true(run.seconds < 3 + 10);
-    assert_int_equal(entries_in(unpack_dir()), 0);
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
 /* A display number no X server listens on (no socket, no lock). */
@@ -128,13 +113,13 @@ static void a_display_with_no_server_is_no_display(void **state)
     /* SDL would fall back to its offscreen driver and play unseen. */
     test_run_command(&run, "env -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER DISPLAY=:%d SDL_AUDIODRIVER=dummy " STUB_ENV
                            " dash %s",
-                     unused_display_number(), unpack_dir(), release_path());
+                     unused_display_number(), test_unpack_dir(), test_release_path());
     assert_int_equal(run.status, 1);
     assert_int_equal(test_count_lines(run.err), 1);
     assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
     assert_non_null(strstr(run.err, "no display"));
     assert_true(run.seconds < 2.0);
-    assert_int_equal(entries_in(unpack_dir()), 0);
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
 static void a_video_driver_named_by_the_user_is_honoured(void **state)
@@ -142,7 +127,7 @@ static void a_video_driver_named_by_the_user_is_honoured(void **state)
     /* Tests drive the platform layer with SDL's offscreen driver. */
     test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY SDL_VIDEODRIVER=offscreen MM_FILM_END=0.5 "
                            "SDL_AUDIODRIVER=dummy " STUB_ENV " dash %s",
-                     unpack_dir(), release_path());
+                     test_unpack_dir(), test_release_path());
     if (run.status != 0)
         print_error("status %d: %s\n", run.status, run.err);
     assert_int_equal(run.status, 0);
@@ -158,14 +143,14 @@ static void without_xz_it_says_so_once(void **state)
     test_run_command(&setup_run, "mkdir -p %s && for t in tail mktemp chmod rm cat; do ln -sf \"$(command -v $t)\" %s/; done",
                      bin, bin);
     assert_int_equal(setup_run.status, 0);
-    test_run_command(&run, STUB_ENV " PATH=%s %s %s", unpack_dir(), bin, "/bin/dash", release_path());
+    test_run_command(&run, STUB_ENV " PATH=%s %s %s", test_unpack_dir(), bin, "/bin/dash", test_release_path());
     test_run_command(&setup_run, "rm -rf %s", bin);
     assert_int_equal(run.status, 1);
     assert_int_equal(test_count_lines(run.err), 1);
     assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
     assert_non_null(strstr(run.err, "xz"));
     assert_null(strstr(run.err, "not found"));
-    assert_int_equal(entries_in(unpack_dir()), 0);
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
 static void without_sdl2_it_says_so_in_one_line(void **state)
@@ -182,12 +167,12 @@ static void without_sdl2_it_says_so_in_one_line(void **state)
     if (probe.status != 0)
         skip();
     test_run_command(&run, "unshare -m sh -c 'mount --bind /dev/null %s && " STUB_ENV " DISPLAY=:0 dash %s'",
-                     library.out, unpack_dir(), release_path());
+                     library.out, test_unpack_dir(), test_release_path());
     assert_int_equal(run.status, 1);
     assert_int_equal(test_count_lines(run.err), 1);
     assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
     assert_non_null(strstr(run.err, "SDL2"));
-    assert_int_equal(entries_in(unpack_dir()), 0);
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
 static void release_unpacks_past_a_noexec_temporary_directory(void **state)
@@ -195,13 +180,13 @@ static void release_unpacks_past_a_noexec_temporary_directory(void **state)
     /* A private mount namespace so the noexec mount is seen by this test
      * alone; machines that refuse namespaces skip the test. */
     static test_run probe;
-    test_run_command(&probe, "unshare -m sh -c 'mount -t tmpfs -o noexec tmpfs %s'", unpack_dir());
+    test_run_command(&probe, "unshare -m sh -c 'mount -t tmpfs -o noexec tmpfs %s'", test_unpack_dir());
     if (probe.status != 0)
         skip();
     test_run_command(&run,
                      "unshare -m sh -c 'mount -t tmpfs -o noexec tmpfs %s && "
                      "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER -u XDG_RUNTIME_DIR TMPDIR=%s dash %s'",
-                     unpack_dir(), unpack_dir(), release_path());
+                     test_unpack_dir(), test_unpack_dir(), test_release_path());
     /* It ran (from the next directory) and reached its own display check. */
     assert_int_equal(run.status, 1);
     assert_non_null(strstr(run.err, "no display"));
@@ -224,7 +209,7 @@ int main(void)
         cmocka_unit_test(release_unpacks_past_a_noexec_temporary_directory),
     };
     int failed = cmocka_run_group_tests(tests, 0, 0);
-    rmdir(unpack_dir());
+    rmdir(test_unpack_dir());
     rmdir(test_scratch_dir());
     return failed;
 }

@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -126,6 +127,23 @@ static inline bool test_files_equal(const char *a, const char *b)
     if (fb)
         fclose(fb);
     return equal;
+}
+
+/* The packed release, and a private temporary directory for its stub (its
+ * TMPDIR in the tests), so leftovers can be seen. */
+static inline const char *test_release_path(void)
+{
+    static char path[512];
+    snprintf(path, sizeof path, "%s/missing-mesh", test_build_dir());
+    return path;
+}
+
+static inline const char *test_unpack_dir(void)
+{
+    static char dir[512];
+    snprintf(dir, sizeof dir, "%s/unpack", test_scratch_dir());
+    mkdir(dir, 0700);
+    return dir;
 }
 
 #endif

@@ -8,12 +8,7 @@
  * _start runs. The process ends with _exit: the desktop needs nothing back
  * (no mode change, no grab, no gamma), so teardown is left to the OS.
  */
-/* realpath is X/Open. */
-#define _XOPEN_SOURCE 700
-
-#include <limits.h>
 #include <stdlib.h>
-#include <string.h>
 #include <unistd.h>
 
 #include "film/player.h"
@@ -22,29 +17,12 @@
 #error "the release entry point is written for x86-64 Linux"
 #endif
 
-/* The stub execs the unpacked program with MM_UNPACKED naming its file.
- * Removing the file while it runs leaves nothing behind however the process
- * ends (kill -9 included); the path is checked against the running
- * executable so a stray variable cannot remove anything else. */
-static void release_remove_own_file(void)
-{
-    const char *path = getenv("MM_UNPACKED");
-    char running[PATH_MAX], named[PATH_MAX];
-    ssize_t length = readlink("/proc/self/exe", running, sizeof running - 1);
-    if (!path || length <= 0 || !realpath(path, named))
-        return;
-    running[length] = 0;
-    if (strcmp(running, named) == 0)
-        unlink(path);
-}
-
 __attribute__((used, noreturn)) static void release_start(void)
 {
     /* The stub runs it once with MM_PROBE set to learn whether the
      * temporary directory allows executing files. */
     if (getenv("MM_PROBE"))
         _exit(0);
-    release_remove_own_file();
     _exit(player_run(&(player_desc){0}));
 }
 
