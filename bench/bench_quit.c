@@ -43,8 +43,8 @@ int main(void)
             for (int run_index = 0; run_index < RUNS; run_index++) {
                 driver_run run;
                 driver_release_start(&run, &screen, release, temp_dir);
-                ms[run_index] = driver_wait_for_window(&run, &screen, SETTLE_S) ? driver_quit(&run, &screen, method)
-                                                                                : -1;
+                bool started = driver_wait_for_window(&run, &screen, SETTLE_S);
+                ms[run_index] = started ? driver_quit(&run, &screen, method) : -1;
                 if (ms[run_index] < 0) {
                     fprintf(stderr, "bench_quit: %s did not end the release\n", driver_method_names[method]);
                     status = 1;

@@ -15,8 +15,9 @@ static char elf_path[512];
 static int unpack(void **state)
 {
     snprintf(elf_path, sizeof elf_path, "%s/unpacked", test_scratch_dir());
-    test_run_command(&run, "r=%s/missing-mesh; n=$(sed -n 's/.*tail -n +\\([0-9]*\\).*/\\1/p' \"$r\" | head -n 1); "
-                           "tail -n +$n \"$r\" | xz -dc >%s",
+    test_run_command(&run,
+                     "r=%s/missing-mesh; n=$(sed -n 's/.*tail -n +\\([0-9]*\\).*/\\1/p' \"$r\" | head -n 1); "
+                     "tail -n +$n \"$r\" | xz -dc >%s",
                      test_build_dir(), elf_path);
     static char head[8];
     test_read_file(elf_path, head, 5);

@@ -69,7 +69,8 @@ static void labels_leave_the_text_of_the_crash_and_credits_tiles_whole(void **st
     static const char *const beats[] = {"crash", "credits"};
     for (size_t i = 0; i < sizeof beats / sizeof beats[0]; i++) {
         sheet_place place = place_of_beat(beats[i]);
-        test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY %s/missing-mesh-dev --still %.3f --size %dx%d --out %s",
+        test_run_command(&run,
+                         "env -u DISPLAY -u WAYLAND_DISPLAY %s/missing-mesh-dev --still %.3f --size %dx%d --out %s",
                          test_build_dir(), place.seconds, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT,
                          still_path);
         assert_int_equal(run.status, 0);
@@ -77,14 +78,15 @@ static void labels_leave_the_text_of_the_crash_and_credits_tiles_whole(void **st
         assert_non_null(still.rgba);
         int column = place.index % CONTACT_SHEET_COLUMNS, row = place.index / CONTACT_SHEET_COLUMNS;
         int x0 = CONTACT_SHEET_MARGIN + column * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
-        int y0 = CONTACT_SHEET_MARGIN + row * (CONTACT_SHEET_LABEL_HEIGHT + CONTACT_SHEET_TILE_HEIGHT + CONTACT_SHEET_MARGIN) +
-                 CONTACT_SHEET_LABEL_HEIGHT;
+        int cell_height = CONTACT_SHEET_LABEL_HEIGHT + CONTACT_SHEET_TILE_HEIGHT;
+        int y0 = CONTACT_SHEET_MARGIN + row * (cell_height + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_LABEL_HEIGHT;
         assert_true(y0 + CONTACT_SHEET_TILE_HEIGHT <= sheet.height);
         /* The top strip, where a label would sit, and the whole picture. */
         double top = mean_difference(&sheet, x0, y0, CONTACT_SHEET_LABEL_HEIGHT, &still);
         double whole = mean_difference(&sheet, x0, y0, CONTACT_SHEET_TILE_HEIGHT, &still);
         if (top >= SAME_PICTURE_MEAN_DIFFERENCE || whole >= SAME_PICTURE_MEAN_DIFFERENCE)
-            print_error("%s tile: mean difference %.2f in the top strip, %.2f overall\n", beats[i], top, whole);
+            print_error("%s tile: mean difference %.2f in the top strip, %.2f overall\n", beats[i], top,
+                        whole);
         assert_true(top < SAME_PICTURE_MEAN_DIFFERENCE);
         assert_true(whole < SAME_PICTURE_MEAN_DIFFERENCE);
         stbi_image_free(still.rgba);

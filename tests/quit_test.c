@@ -73,7 +73,8 @@ static void each_way_to_quit_ends_the_release_at_once_with_its_status(void **sta
         driver_run run;
         driver_release_start(&run, &screen, test_release_path(), test_unpack_dir());
         if (!driver_wait_for_window(&run, &screen, SETTLE_S))
-            fail_msg("%s: the release's window never appeared (status %d)", driver_method_names[method], run.status);
+            fail_msg("%s: the release's window never appeared (status %d)", driver_method_names[method],
+                     run.status);
         double ms = driver_quit(&run, &screen, method);
         print_message("%s: %.1f ms, status %d\n", driver_method_names[method], ms, run.status);
         if (ms < 0 || ms > QUIT_LIMIT_MS)

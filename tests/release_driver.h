@@ -42,8 +42,9 @@ typedef enum driver_method {
     DRIVER_METHOD_COUNT
 } driver_method;
 
-static const char *const driver_method_names[DRIVER_METHOD_COUNT] = {"Escape", "Alt-F4", "window close", "SIGTERM",
-                                                                      "SIGINT"};
+static const char *const driver_method_names[DRIVER_METHOD_COUNT] = {
+    "Escape", "Alt-F4", "window close", "SIGTERM", "SIGINT",
+};
 
 typedef struct driver_screen {
     pid_t server;
@@ -84,7 +85,8 @@ static inline bool driver_screen_start(driver_screen *screen, int width, int hei
     if (screen->server == 0) {
         close(fds[0]);
         freopen("/dev/null", "w", stderr);
-        execlp("Xvfb", "Xvfb", "-displayfd", fd_text, "-screen", "0", geometry, "-nolisten", "tcp", (char *)0);
+        execlp("Xvfb", "Xvfb", "-displayfd", fd_text, "-screen", "0", geometry, "-nolisten", "tcp",
+               (char *)0);
         _exit(127);
     }
     close(fds[1]);

@@ -140,7 +140,8 @@ static void without_xz_it_says_so_once(void **state)
     char bin[512];
     snprintf(bin, sizeof bin, "%s/bin", test_scratch_dir());
     static test_run setup_run;
-    test_run_command(&setup_run, "mkdir -p %s && for t in tail mktemp chmod rm cat; do ln -sf \"$(command -v $t)\" %s/; done",
+    test_run_command(&setup_run,
+                     "mkdir -p %s && for t in tail mktemp chmod rm cat; do ln -sf \"$(command -v $t)\" %s/; done",
                      bin, bin);
     assert_int_equal(setup_run.status, 0);
     test_run_command(&run, STUB_ENV " PATH=%s %s %s", test_unpack_dir(), bin, "/bin/dash", test_release_path());

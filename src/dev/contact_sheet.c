@@ -93,11 +93,13 @@ int contact_sheet_render(const char *png_path)
             int64_t t_us = llround(tiles[i].seconds * 1e6);
             film_world_advance(&world, t_us);
             film_draw(&gpu, &world, t_us, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
-            int x0 = CONTACT_SHEET_MARGIN + (i % CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
-            int y0 = CONTACT_SHEET_MARGIN + (i / CONTACT_SHEET_COLUMNS) * (cell_height + CONTACT_SHEET_MARGIN);
+            int column = i % CONTACT_SHEET_COLUMNS, row = i / CONTACT_SHEET_COLUMNS;
+            int x0 = CONTACT_SHEET_MARGIN + column * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
+            int y0 = CONTACT_SHEET_MARGIN + row * (cell_height + CONTACT_SHEET_MARGIN);
             /* The picture, then the label rendered alone for the band. */
             gfx_target_read(&target, tile_pixels);
-            copy_rows(sheet, width, x0, y0 + CONTACT_SHEET_LABEL_HEIGHT, tile_pixels, CONTACT_SHEET_TILE_HEIGHT);
+            copy_rows(sheet, width, x0, y0 + CONTACT_SHEET_LABEL_HEIGHT, tile_pixels,
+                      CONTACT_SHEET_TILE_HEIGHT);
             glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
             draw_label(&gpu, &tiles[i]);
             gfx_target_read(&target, tile_pixels);

@@ -24,8 +24,8 @@ typedef struct player_desc {
 } player_desc;
 
 /* Returns the process exit status: 0 when the film ended or the viewer
- * quit, 128 + N after signal N (SIGTERM, SIGINT), 1 when no window or OpenGL 3.3 context could be had (after saying
- * so in one line on stderr). */
+ * quit, 128 + N after signal N (SIGTERM, SIGINT), 1 when no window or
+ * OpenGL 3.3 context could be had (after saying so in one line on stderr). */
 int player_run(const player_desc *desc);
 
 /* One line on stderr, prefixed with the program name, in both builds. */

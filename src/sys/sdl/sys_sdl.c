@@ -35,7 +35,8 @@ static bool sys_has_display(void)
 static bool sys_driver_shows_nothing(bool named)
 {
     const char *driver = SDL_GetCurrentVideoDriver();
-    return !named && (!driver || !strcmp(driver, "offscreen") || !strcmp(driver, "dummy") || !strcmp(driver, "evdev"));
+    return !named &&
+           (!driver || !strcmp(driver, "offscreen") || !strcmp(driver, "dummy") || !strcmp(driver, "evdev"));
 }
 
 sys_result sys_open(const sys_desc *desc)
@@ -47,7 +48,8 @@ sys_result sys_open(const sys_desc *desc)
      * after a dead X server makes libwayland print a line of its own. */
     if (!driver_named && SDL_getenv("DISPLAY"))
         SDL_setenv("SDL_VIDEODRIVER", "x11", 1);
-    if (!sys_has_display() || SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0 || sys_driver_shows_nothing(driver_named))
+    if (!sys_has_display() || SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0 ||
+        sys_driver_shows_nothing(driver_named))
         return SYS_NO_DISPLAY;
 
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
