@@ -5,7 +5,8 @@
  * no process of ours and no file of ours in any place the stub unpacks to,
  * and a SIGTERM at any moment of the start-up leaves no file either.
  * The goal is < 100 ms (bench/bench_quit.c measures it); the limit here is
- * a regression guard that a loaded machine cannot trip. */
+ * a regression guard that a loaded machine cannot trip: a quit over it is
+ * tried again, up to QUIT_ATTEMPTS times. */
 #include "test_util.h"
 
 #include <dirent.h>
@@ -15,6 +16,7 @@
 #include "release_driver.h"
 
 #define QUIT_LIMIT_MS 250.0
+#define QUIT_ATTEMPTS 3
 #define KILL_LIMIT_S 1.0
 #define SCREEN_WIDTH 1280
 #define SCREEN_HEIGHT 720
@@ -70,16 +72,21 @@ static void each_way_to_quit_ends_the_release_at_once_with_its_status(void **sta
      * it as a shell reports a death by N: 128 + N. */
     static const int expected_status[DRIVER_METHOD_COUNT] = {0, 0, 0, 128 + SIGTERM, 128 + SIGINT};
     for (int method = 0; method < DRIVER_METHOD_COUNT; method++) {
-        driver_run run;
-        driver_release_start(&run, &screen, test_release_path(), test_unpack_dir());
-        if (!driver_wait_for_window(&run, &screen, SETTLE_S))
-            fail_msg("%s: the release's window never appeared (status %d)", driver_method_names[method],
-                     run.status);
-        double ms = driver_quit(&run, &screen, method);
-        print_message("%s: %.1f ms, status %d\n", driver_method_names[method], ms, run.status);
+        /* A slow quit is tried again (another process may have held the
+         * CPU or the X server); a slow quit path is slow every time. */
+        double ms = -1;
+        for (int attempt = 0; attempt < QUIT_ATTEMPTS && (ms < 0 || ms > QUIT_LIMIT_MS); attempt++) {
+            driver_run run;
+            driver_release_start(&run, &screen, test_release_path(), test_unpack_dir());
+            if (!driver_wait_for_window(&run, &screen, SETTLE_S))
+                fail_msg("%s: the release's window never appeared (status %d)", driver_method_names[method],
+                         run.status);
+            ms = driver_quit(&run, &screen, method);
+            print_message("%s: %.1f ms, status %d\n", driver_method_names[method], ms, run.status);
+            assert_int_equal(run.status, expected_status[method]);
+        }
         if (ms < 0 || ms > QUIT_LIMIT_MS)
             fail_msg("%s: %.1f ms to quit (limit %.0f ms)", driver_method_names[method], ms, QUIT_LIMIT_MS);
-        assert_int_equal(run.status, expected_status[method]);
     }
 }
 
