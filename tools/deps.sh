@@ -8,8 +8,9 @@ set -eu
 # ffmpeg to film the intro where there is no display.
 PLAY_PACKAGES="gcc make pkgconf libc6-dev libsdl2-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri xz-utils libstb-dev ffmpeg"
 # Testing adds the unit-test library, a virtual X server for the release's
-# window, the GLSL reference validator, dash, GIMP's gradients and unshare.
-TEST_PACKAGES="$PLAY_PACKAGES libcmocka-dev xvfb xauth glslang-tools dash gimp-data util-linux"
+# window, the GLSL reference validator, dash, GIMP's gradients and unshare;
+# Xlib lets the quit test press keys and close the window.
+TEST_PACKAGES="$PLAY_PACKAGES libcmocka-dev xvfb xauth glslang-tools dash gimp-data util-linux libx11-dev"
 
 case "${1:-play}" in
 play) wanted=$PLAY_PACKAGES ;;
