@@ -21,8 +21,8 @@ f=$(mktemp "$d/missing-mesh.XXXXXX" 2>/dev/null) || continue
 if tail -n +@SKIP@ "$0" | $u >"$f" && chmod 700 "$f" && exec 3<"$f"; then
 # Without /dev/fd (no /proc) the program runs by its name, which then stays.
 p=/dev/fd/3
-[ -e $p ] || p=$f
-MM_PROBE=1 $p 2>/dev/null
+[ -e $p ] || p="$f"
+MM_PROBE=1 "$p" 2>/dev/null
 s=$?
 # 127: the dynamic loader found the program but not a library it needs.
 if [ $s = 127 ]; then
@@ -30,9 +30,9 @@ echo "missing-mesh: the SDL2 library (libSDL2-2.0.so.0) is not installed (Debian
 exit 1
 fi
 if [ $s != 126 ]; then
-[ $p = "$f" ] || rm -f "$f"
+[ "$p" = "$f" ] || rm -f "$f"
 trap - 0 1 2 3 15
-exec $p "$@"
+exec "$p" "$@"
 fi
 exec 3<&-
 fi
