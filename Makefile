@@ -45,6 +45,10 @@ REL_LDFLAGS := -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
 	-Wl,-Map,$(BUILD)/rel/missing-mesh.map
 REL_LIBS   := -lSDL2 -lm
+# The release's own entry point (main_release.c) and its symbol versions
+# (release_abi.h) keep it runnable on glibc 2.17 and later.
+REL_CFLAGS  += -include src/main/release_abi.h
+REL_LDFLAGS += -nostartfiles
 
 # ---------------------------------------------------------------- sources
 ALL_SRC   := $(shell find src -name '*.c' | sort)
@@ -167,6 +171,11 @@ $(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a
 	$(CC) $(DEV_CFLAGS) -I$(dir $<) -o $@ $< \
 		$(filter-out %_test.c %/main.c,$(wildcard $(dir $<)*.c)) \
 		$(BUILD)/dev/libmm.a -lcmocka $(DEV_LIBS)
+
+# The quit test and benchmark drive the release's window as a user would
+# (keys, a close request), through Xlib.
+$(BUILD)/tests/tests/quit_test $(BUILD)/bench/bench_quit: DEV_LIBS += -lX11
+$(BUILD)/tests/tests/quit_test: tests/release_driver.h
 
 test: all $(TEST_BINS) $(TOOLS)
 	@sh tests/run.sh $(TEST_BINS)

@@ -22,7 +22,7 @@
 
 void player_say(const char *message)
 {
-    fputs("missing-mesh: ", stderr);
+    fputs(MM_ERROR_PREFIX, stderr);
     fputs(message, stderr);
     fputc('\n', stderr);
 }
@@ -226,5 +226,5 @@ int player_run(const player_desc *desc)
     sys_audio_stop();
     film_gpu_free(&gpu);
     sys_close();
-    return 0;
+    return sys_quit_status();
 }
