@@ -45,8 +45,14 @@ REL_LDFLAGS := -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 REL_LIBS   := -lSDL2 -lm
 
 # ---------------------------------------------------------------- sources
+# The platform backend: src/sys/$(PLATFORM)/ implements sys/sys.h (sdl on
+# Linux; win32 and web join later). The dev build's headless GL and its OS
+# services (sys/dev.h) are in src/sys/headless/ and src/sys/posix/.
+PLATFORM ?= sdl
+SYS_DIRS  := $(PLATFORM) headless posix
 ALL_SRC   := $(shell find src -name '*.c' | sort)
-LIB_SRC   := $(filter-out %_test.c src/main/%,$(ALL_SRC))
+LIB_SRC   := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
+	$(foreach d,$(SYS_DIRS),$(filter-out %_test.c,$(wildcard src/sys/$(d)/*.c)))
 UNIT_TESTS := $(filter %_test.c,$(ALL_SRC)) $(wildcard tests/*_test.c)
 TOOL_NAMES := $(notdir $(wildcard tools/*))
 TOOL_DIRS  := $(patsubst %/main.c,%,$(wildcard tools/*/main.c))

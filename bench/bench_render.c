@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <time.h>
 
-#include "film/film.h"
+#include "frame/frame.h"
 #include "sys/headless/offscreen.h"
 
 #define WARMUP_FRAMES 2
@@ -22,11 +22,11 @@ static double frame_ms(const film_gpu *gpu, film_world *world, double film_secon
     int64_t t_us = (int64_t)(film_seconds * 1e6);
     film_world_advance(world, t_us);
     for (int i = 0; i < WARMUP_FRAMES; i++)
-        film_draw(gpu, world, t_us, width, height);
+        frame_draw(gpu, world, t_us, width, height);
     glFinish();
     double start = bench_seconds_now();
     for (int i = 0; i < TIMED_FRAMES; i++)
-        film_draw(gpu, world, t_us, width, height);
+        frame_draw(gpu, world, t_us, width, height);
     glFinish();
     double elapsed = bench_seconds_now() - start;
     gfx_target_free(&target);
@@ -42,7 +42,7 @@ int main(void)
     static film_gpu gpu;
     static film_world world;
     double start = bench_seconds_now();
-    film_gpu_init(&gpu, 0, 0);
+    frame_precalc(&gpu);
     glFinish();
     printf("precalc total: %.1f ms\n", (bench_seconds_now() - start) * 1e3);
     printf("%-22s %10s %12s\n", "object", "precalc", "triangles");
@@ -62,7 +62,7 @@ int main(void)
         double small = frame_ms(&gpu, &world, times[i], 640, 360);
         printf("%8.1f s %14.2f %14.2f %8.2f\n", times[i], large, small, large / small);
     }
-    film_gpu_free(&gpu);
+    frame_free(&gpu);
     offscreen_close();
     return 0;
 }

@@ -1,7 +1,7 @@
 /* bench_textures — the start-up cost of every texture the film uses (the
    film_textures table), split into generating the texels on the CPU and
    uploading them with mipmaps on the current GL (llvmpipe on a machine with
-   no GPU), plus the whole precalc (film_gpu_init) for reference.
+   no GPU), plus the whole precalc (frame_precalc) for reference.
 
    Best of REPETITIONS runs each. Exits 1 only if no GL context can be had. */
 #include "bench_util.h"
@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "film/film.h"
+#include "frame/frame.h"
 #include "gfx/gfx.h"
 #include "sys/headless/offscreen.h"
 
@@ -60,10 +60,10 @@ int main(void)
     for (int r = 0; r < REPETITIONS; r++) {
         static film_gpu gpu;
         double t0 = bench_seconds_now();
-        film_gpu_init(&gpu, 0, 0);
+        frame_precalc(&gpu);
         glFinish();
         double t1 = bench_seconds_now();
-        film_gpu_free(&gpu);
+        frame_free(&gpu);
         best_precalc = t1 - t0 < best_precalc ? t1 - t0 : best_precalc;
     }
     printf("whole precalc (shaders, textures, meshes): %.2f ms\n", best_precalc * 1e3);

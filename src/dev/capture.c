@@ -1,42 +1,22 @@
-/* pipe2 (close-on-exec pipes) is a GNU/BSD extension. */
-#define _GNU_SOURCE
 #include "config.h"
 
 #if MM_DEV
 #include "dev/capture.h"
 
 #include <errno.h>
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <time.h>
-#include <unistd.h>
 
-#include "film/film.h"
-#include "film/soundtrack.h"
+#include "app/soundtrack.h"
 #include "dev/still.h"
+#include "sys/dev.h"
 
 #define CAPTURE_AUDIO_CHUNK 4096
 #define CAPTURE_PROGRESS_INTERVAL_S 0.25
 
-extern char **environ;
-
-static volatile sig_atomic_t capture_signal;
-
-static void capture_on_signal(int signal_number)
-{
-    capture_signal = signal_number;
-}
-
 static double seconds_now(void)
 {
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + (double)now.tv_nsec * 1e-9;
+    return (double)sys_clock_us() * 1e-6;
 }
 
 static int capture_fail(const char *what, const char *detail)
@@ -45,51 +25,31 @@ static int capture_fail(const char *what, const char *detail)
     return 1;
 }
 
-/* ffmpeg somewhere on PATH, as posix_spawnp would find it. */
-static int ffmpeg_on_path(void)
-{
-    const char *path = getenv("PATH");
-    if (!path)
-        return 0;
-    char candidate[4096];
-    while (*path) {
-        size_t n = strcspn(path, ":");
-        snprintf(candidate, sizeof candidate, "%.*s/ffmpeg", (int)n, path);
-        if (n && access(candidate, X_OK) == 0)
-            return 1;
-        path += n + (path[n] == ':');
-    }
-    return 0;
-}
-
 /* The soundtrack of the span as raw 32-bit float stereo, which ffmpeg reads
  * as its second input. Returns 0 on success. */
 static int write_audio(const char *path, int64_t first_frame, int64_t frames)
 {
-    FILE *f = fopen(path, "wb");
+    sys_file *f = sys_file_create(path);
     if (!f)
         return -1;
     static soundtrack track;
     static float chunk[CAPTURE_AUDIO_CHUNK * 2];
     soundtrack_seek(&track, first_frame);
-    for (int64_t done = 0; done < frames && !capture_signal;) {
+    for (int64_t done = 0; done < frames && !sys_interrupted();) {
         int n = frames - done < CAPTURE_AUDIO_CHUNK ? (int)(frames - done) : CAPTURE_AUDIO_CHUNK;
         soundtrack_render(&track, chunk, n);
-        if (fwrite(chunk, sizeof(float) * 2, (size_t)n, f) != (size_t)n)
+        if (!sys_file_write(f, chunk, sizeof(float) * 2 * (size_t)n))
             break;
         done += n;
         if (done == frames)
-            return fclose(f);
+            return sys_file_publish(f) ? 0 : -1;
     }
-    fclose(f);
+    sys_file_discard(f);
     return -1;
 }
 
-static pid_t spawn_ffmpeg(const capture_desc *desc, const char *audio_path, const char *out_path, int *video_fd)
+static sys_process *spawn_ffmpeg(const capture_desc *desc, const char *audio_path, const char *out_path)
 {
-    int fds[2];
-    if (pipe2(fds, O_CLOEXEC) != 0)
-        return -1;
     char size[32], rate[16], audio_rate[16];
     snprintf(size, sizeof size, "%dx%d", desc->width, desc->height);
     snprintf(rate, sizeof rate, "%d", desc->fps);
@@ -110,33 +70,7 @@ static pid_t spawn_ffmpeg(const capture_desc *desc, const char *audio_path, cons
     argv[argc++] = (char *)out_path;
     argv[argc] = 0;
 
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
-    pid_t pid = -1;
-    int error = posix_spawnp(&pid, "ffmpeg", &actions, 0, argv, environ);
-    posix_spawn_file_actions_destroy(&actions);
-    close(fds[0]);
-    if (error) {
-        close(fds[1]);
-        return -1;
-    }
-    *video_fd = fds[1];
-    return pid;
-}
-
-static int write_all(int fd, const uint8_t *bytes, size_t size)
-{
-    while (size) {
-        ssize_t n = write(fd, bytes, size);
-        if (n < 0 && errno == EINTR && !capture_signal)
-            continue;
-        if (n <= 0)
-            return -1;
-        bytes += n;
-        size -= (size_t)n;
-    }
-    return 0;
+    return sys_process_start(argv);
 }
 
 static void show_progress(int64_t done, int64_t total, double started, int final)
@@ -151,89 +85,61 @@ static void show_progress(int64_t done, int64_t total, double started, int final
 
 int capture_run(const capture_desc *desc)
 {
-    if (!ffmpeg_on_path())
+    if (!sys_program_on_path("ffmpeg"))
         return capture_fail("ffmpeg not found on PATH; install it with: sudo apt-get install ffmpeg", 0);
 
     char part_path[4096], audio_path[4096];
     snprintf(part_path, sizeof part_path, "%s.part", desc->path);
-    snprintf(audio_path, sizeof audio_path, "%s.audio-XXXXXX", desc->path);
-    int audio_fd = mkstemp(audio_path);
-    if (audio_fd < 0)
+    if (!sys_temp_file(desc->path, audio_path, sizeof audio_path))
         return capture_fail("cannot create a file next to", desc->path);
-    close(audio_fd);
-
-    struct sigaction action = {0}, old_int, old_term, old_pipe;
-    action.sa_handler = capture_on_signal;
-    sigaction(SIGINT, &action, &old_int);
-    sigaction(SIGTERM, &action, &old_term);
-    sigaction(SIGPIPE, &action, &old_pipe);
-    capture_signal = 0;
+    sys_interrupts_watch(true);
 
     int64_t span_us = desc->to_us - desc->from_us;
     int64_t frames = span_us * desc->fps / 1000000;
     int64_t first_audio = soundtrack_frame_at(desc->from_us);
     int64_t audio_frames = frames * SOUNDTRACK_SAMPLE_RATE / desc->fps;
     int status = 1;
-    static film_gpu gpu;
-    static film_world world;
-    gfx_target target = {0};
-    uint8_t *pixels = malloc((size_t)desc->width * desc->height * 4);
-    pid_t ffmpeg = -1;
-    int video_fd = -1;
+    static still_session session;
+    sys_process *ffmpeg = 0;
 
     if (write_audio(audio_path, first_audio, audio_frames) != 0) {
         capture_fail("cannot write the soundtrack next to", desc->path);
-    } else if (!still_open_film(&gpu)) {
-    } else if (!pixels || !gfx_target_create(&target, desc->width, desc->height)) {
-        capture_fail("cannot create an offscreen framebuffer of that size", 0);
-    } else if ((ffmpeg = spawn_ffmpeg(desc, audio_path, part_path, &video_fd)) < 0) {
+    } else if (!still_open(&session, desc->width, desc->height)) {
+    } else if (!(ffmpeg = spawn_ffmpeg(desc, audio_path, part_path))) {
         capture_fail("cannot start ffmpeg", strerror(errno));
     } else {
         double started = seconds_now(), shown = 0;
         int64_t k = 0;
-        for (; k < frames && !capture_signal; k++) {
+        for (; k < frames && !sys_interrupted(); k++) {
             /* Exact film time of frame k, in whole microseconds as --still
              * rounds it. */
             int64_t t_us = desc->from_us + (int64_t)((double)k * 1e6 / desc->fps + 0.5);
-            film_world_advance(&world, t_us);
-            film_draw(&gpu, &world, t_us, desc->width, desc->height);
-            gfx_target_read(&target, pixels);
-            glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-            if (write_all(video_fd, pixels, (size_t)desc->width * desc->height * 4) != 0)
+            still_draw(&session, t_us, -1);
+            if (!sys_process_write(ffmpeg, still_read(&session), (size_t)desc->width * desc->height * 4))
                 break;
             if (seconds_now() - shown > CAPTURE_PROGRESS_INTERVAL_S) {
                 show_progress(k + 1, frames, started, 0);
                 shown = seconds_now();
             }
         }
-        close(video_fd);
-        if (capture_signal || k < frames)
-            kill(ffmpeg, SIGTERM);
-        int ffmpeg_status = 0;
-        while (waitpid(ffmpeg, &ffmpeg_status, 0) < 0 && errno == EINTR) {
-        }
+        int ffmpeg_status = sys_process_finish(ffmpeg, sys_interrupted() || k < frames);
         show_progress(k, frames, started, 1);
-        if (capture_signal) {
-            status = 128 + capture_signal;
+        if (sys_interrupted()) {
+            status = 128 + sys_interrupted();
             fprintf(stderr, "missing-mesh-dev: capture interrupted; nothing written to %s\n", desc->path);
-        } else if (k < frames || !WIFEXITED(ffmpeg_status) || WEXITSTATUS(ffmpeg_status) != 0) {
+        } else if (k < frames || ffmpeg_status != 0) {
             capture_fail("ffmpeg failed; nothing written to", desc->path);
-        } else if (rename(part_path, desc->path) != 0) {
+        } else if (!sys_file_rename(part_path, desc->path)) {
             capture_fail("cannot rename the finished capture to", desc->path);
         } else {
             status = 0;
         }
     }
     if (status != 0)
-        remove(part_path);
-    remove(audio_path);
-    free(pixels);
-    if (target.framebuffer)
-        gfx_target_free(&target);
-    still_close_film(&gpu);
-    sigaction(SIGINT, &old_int, 0);
-    sigaction(SIGTERM, &old_term, 0);
-    sigaction(SIGPIPE, &old_pipe, 0);
+        sys_file_remove(part_path);
+    sys_file_remove(audio_path);
+    still_close(&session);
+    sys_interrupts_watch(false);
     return status;
 }
 #endif

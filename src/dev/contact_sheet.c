@@ -9,8 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "film/film.h"
-#include "film/player.h"
+#include "frame/frame.h"
+#include "app/player.h"
+#include "render/render.h"
 #include "dev/still.h"
 #include "story/story.h"
 
@@ -28,8 +29,7 @@ static int plan_tiles(sheet_tile *tiles)
 {
     int count = 0;
     for (int beat = 0; beat < BEAT_COUNT; beat++) {
-        float start = story_beat_start_seconds(beat);
-        float end = beat + 1 < BEAT_COUNT ? story_beat_start_seconds(beat + 1) : story_end_seconds;
+        float start = story_beat_start_seconds(beat), end = story_beat_end_seconds(beat);
         int parts = (int)ceilf((end - start) / CONTACT_SHEET_SECONDS_PER_TILE);
         parts = parts < 1 ? 1 : parts;
         for (int part = 0; part < parts && count < CONTACT_SHEET_MAX_TILES; part++)
@@ -38,7 +38,7 @@ static int plan_tiles(sheet_tile *tiles)
     return count;
 }
 
-static void draw_label(const film_gpu *gpu, const sheet_tile *tile)
+static void draw_label(const sheet_tile *tile)
 {
     char label[64];
     int n = snprintf(label, sizeof label, "%.1f S  ", tile->seconds);
@@ -47,11 +47,8 @@ static void draw_label(const film_gpu *gpu, const sheet_tile *tile)
     label[n] = 0;
     const float shadow[4] = {0, 0, 0, 0.85f}, ink[4] = {1, 1, 0.75f, 1};
     const float scale = 2, x = 8, y = 6;
-    glViewport(0, 0, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
-    text_draw(&gpu->text, label, x + 1, y + 1, scale, FONT_ALIGN_LEFT, shadow, CONTACT_SHEET_TILE_WIDTH,
-              CONTACT_SHEET_TILE_HEIGHT);
-    text_draw(&gpu->text, label, x, y, scale, FONT_ALIGN_LEFT, ink, CONTACT_SHEET_TILE_WIDTH,
-              CONTACT_SHEET_TILE_HEIGHT);
+    render_screen_text_shadowed(label, x, y, scale, FONT_ALIGN_LEFT, ink, shadow, 1,
+                                (gfx_viewport){0, 0, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT});
 }
 
 int contact_sheet_render(const char *png_path)
@@ -61,38 +58,30 @@ int contact_sheet_render(const char *png_path)
     int rows = (count + CONTACT_SHEET_COLUMNS - 1) / CONTACT_SHEET_COLUMNS;
     int width = CONTACT_SHEET_COLUMNS * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
     int height = rows * (CONTACT_SHEET_TILE_HEIGHT + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
-    static film_gpu gpu;
-    static film_world world;
-    gfx_target target;
+    static still_session session;
     uint8_t *sheet = malloc((size_t)width * height * 4);
-    uint8_t *tile_pixels = malloc((size_t)CONTACT_SHEET_TILE_WIDTH * CONTACT_SHEET_TILE_HEIGHT * 4);
     int status = 1;
-    if (!still_open_film(&gpu)) {
-    } else if (!sheet || !tile_pixels || !gfx_target_create(&target, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT)) {
+    if (!still_open(&session, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT)) {
+    } else if (!sheet) {
         player_say("cannot prepare the contact sheet's renderer");
     } else {
         memset(sheet, CONTACT_SHEET_BACKGROUND, (size_t)width * height * 4);
         for (size_t i = 3; i < (size_t)width * height * 4; i += 4)
             sheet[i] = 255;
         for (int i = 0; i < count; i++) {
-            int64_t t_us = llround(tiles[i].seconds * 1e6);
-            film_world_advance(&world, t_us);
-            film_draw(&gpu, &world, t_us, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
-            draw_label(&gpu, &tiles[i]);
-            gfx_target_read(&target, tile_pixels);
-            glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+            still_draw(&session, llround(tiles[i].seconds * 1e6), -1);
+            draw_label(&tiles[i]);
+            const uint8_t *tile_pixels = still_read(&session);
             int x0 = CONTACT_SHEET_MARGIN + (i % CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
             int y0 = CONTACT_SHEET_MARGIN + (i / CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_HEIGHT + CONTACT_SHEET_MARGIN);
             for (int y = 0; y < CONTACT_SHEET_TILE_HEIGHT; y++)
                 memcpy(sheet + ((size_t)(y0 + y) * width + x0) * 4,
                        tile_pixels + (size_t)y * CONTACT_SHEET_TILE_WIDTH * 4, CONTACT_SHEET_TILE_WIDTH * 4);
         }
-        gfx_target_free(&target);
         status = still_write_png(png_path, width, height, sheet);
     }
     free(sheet);
-    free(tile_pixels);
-    still_close_film(&gpu);
+    still_close(&session);
     return status;
 }
 #endif

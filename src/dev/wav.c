@@ -7,7 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "synth/song.h"
+#include "app/soundtrack.h"
+#include "sys/dev.h"
 
 #define WAV_HEADER_BYTES 44
 #define WAV_CHANNELS 2
@@ -17,15 +18,12 @@
 #define WAV_FULL_SCALE 32767.0f
 /* Frames converted and written at a time. */
 #define WAV_CHUNK_FRAMES 4096
-#define WAV_PATH_MAX 4096
 
 /* A streaming writer: header first (the size is known up front), then
  * samples, then the rename that publishes the file. */
 typedef struct wav_file {
-    FILE *file;
+    sys_file *file;
     const char *path;
-    char temporary[WAV_PATH_MAX];
-    bool failed;
 } wav_file;
 
 static void wav_put_u32(uint8_t *at, uint32_t value)
@@ -44,13 +42,11 @@ static bool wav_open(wav_file *wav, const char *path, int64_t frames, int sample
 {
     uint64_t data_bytes = (uint64_t)frames * WAV_CHANNELS * WAV_BYTES_PER_SAMPLE;
     wav->path = path;
-    wav->failed = false;
     if (frames < 0 || data_bytes > UINT32_MAX - WAV_HEADER_BYTES) {
         fprintf(stderr, "missing-mesh: %s: too long for a WAV file\n", path);
         return false;
     }
-    snprintf(wav->temporary, sizeof wav->temporary, "%s.part", path);
-    wav->file = fopen(wav->temporary, "wb");
+    wav->file = sys_file_create(path);
     if (!wav->file) {
         fprintf(stderr, "missing-mesh: cannot write %s\n", path);
         return false;
@@ -68,14 +64,14 @@ static bool wav_open(wav_file *wav, const char *path, int64_t frames, int sample
     wav_put_u16(header + 34, 8 * WAV_BYTES_PER_SAMPLE);
     memcpy(header + 36, "data", 4);
     wav_put_u32(header + 40, (uint32_t)data_bytes);
-    wav->failed = fwrite(header, 1, sizeof header, wav->file) != sizeof header;
+    sys_file_write(wav->file, header, sizeof header);
     return true;
 }
 
 static void wav_append(wav_file *wav, const float *stereo, int frames)
 {
     uint8_t bytes[WAV_CHUNK_FRAMES * WAV_CHANNELS * WAV_BYTES_PER_SAMPLE];
-    while (frames > 0 && !wav->failed) {
+    while (frames > 0) {
         int count = frames < WAV_CHUNK_FRAMES ? frames : WAV_CHUNK_FRAMES;
         for (int i = 0; i < count * WAV_CHANNELS; i++) {
             float x = stereo[i] > 1.0f ? 1.0f : stereo[i] < -1.0f ? -1.0f : stereo[i];
@@ -84,7 +80,8 @@ static void wav_append(wav_file *wav, const float *stereo, int frames)
             wav_put_u16(bytes + WAV_BYTES_PER_SAMPLE * i, (uint32_t)(uint16_t)(int16_t)value);
         }
         size_t size = (size_t)count * WAV_CHANNELS * WAV_BYTES_PER_SAMPLE;
-        wav->failed = fwrite(bytes, 1, size, wav->file) != size;
+        if (!sys_file_write(wav->file, bytes, size))
+            return;
         stereo += count * WAV_CHANNELS;
         frames -= count;
     }
@@ -92,9 +89,7 @@ static void wav_append(wav_file *wav, const float *stereo, int frames)
 
 static int wav_close(wav_file *wav)
 {
-    bool closed = fclose(wav->file) == 0;
-    if (wav->failed || !closed || rename(wav->temporary, wav->path)) {
-        remove(wav->temporary);
+    if (!sys_file_publish(wav->file)) {
         fprintf(stderr, "missing-mesh: cannot write %s\n", wav->path);
         return 1;
     }
@@ -117,23 +112,21 @@ int wav_write(const char *path, const float *stereo, int64_t frames, int sample_
 
 int wav_render_song(const char *path, double from_seconds, double to_seconds)
 {
-    static synth_player player;
+    static soundtrack track;
     static float chunk[WAV_CHUNK_FRAMES * WAV_CHANNELS];
-    const song *s = &song_missing_mesh;
-    int64_t length = song_length_frames(s);
-    int64_t from = (int64_t)(from_seconds * SYNTH_SAMPLE_RATE + 0.5);
-    int64_t to = to_seconds < 0 ? length : (int64_t)(to_seconds * SYNTH_SAMPLE_RATE + 0.5);
+    int64_t length = soundtrack_length_frames();
+    int64_t from = (int64_t)(from_seconds * SOUNDTRACK_SAMPLE_RATE + 0.5);
+    int64_t to = to_seconds < 0 ? length : (int64_t)(to_seconds * SOUNDTRACK_SAMPLE_RATE + 0.5);
     from = from < 0 ? 0 : from > length ? length : from;
     to = to > length ? length : to < from ? from : to;
 
     wav_file wav;
-    if (!wav_open(&wav, path, to - from, SYNTH_SAMPLE_RATE))
+    if (!wav_open(&wav, path, to - from, SOUNDTRACK_SAMPLE_RATE))
         return 1;
-    synth_player_init(&player, s);
-    synth_player_seek(&player, from);
+    soundtrack_seek(&track, from);
     for (int64_t left = to - from; left > 0;) {
         int count = left < WAV_CHUNK_FRAMES ? (int)left : WAV_CHUNK_FRAMES;
-        synth_player_render(&player, chunk, count);
+        soundtrack_render(&track, chunk, count);
         wav_append(&wav, chunk, count);
         left -= count;
     }

@@ -165,6 +165,11 @@ GLuint gfx_texture_2d_r8_nearest(int width, int height, const uint8_t *texels)
     return texture;
 }
 
+void gfx_textures_free(int count, const GLuint *textures)
+{
+    glDeleteTextures(count, textures);
+}
+
 bool gfx_target_create(gfx_target *target, int width, int height)
 {
     *target = (gfx_target){.width = width, .height = height};

@@ -52,6 +52,7 @@ GLuint gfx_texture_3d(int width, int height, int depth, const uint8_t *rgba);
 /* One 8-bit channel, nearest filtering, no mipmaps: crisp bitmap glyphs at
  * any integer scale. */
 GLuint gfx_texture_2d_r8_nearest(int width, int height, const uint8_t *texels);
+void gfx_textures_free(int count, const GLuint *textures);
 
 /* An offscreen colour + depth framebuffer for stills and capture. */
 typedef struct gfx_target {

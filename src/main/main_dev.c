@@ -8,8 +8,8 @@
 #include "dev/contact_sheet.h"
 #include "dev/still.h"
 #include "dev/wav.h"
-#include "film/film.h"
-#include "film/player.h"
+#include "world/world.h"
+#include "app/player.h"
 #include "story/narration.h"
 #include "story/story.h"
 
@@ -17,7 +17,7 @@ int main(int argc, char **argv)
 {
     cli_options options;
     char error[512];
-    double film_seconds = (double)film_end_us() * 1e-6;
+    double film_seconds = (double)player_end_us() * 1e-6;
     if (cli_parse(argc, argv, film_seconds, &options, error, sizeof error) != CLI_OK) {
         fprintf(stderr, "missing-mesh-dev: %s\n%s", error, cli_usage);
         return CLI_ERROR;

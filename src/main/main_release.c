@@ -1,14 +1,13 @@
 /* main_release.c — the party build: no arguments, fullscreen at the desktop
  * resolution, plays the film once and exits. */
-#include <stdlib.h>
-
-#include "film/player.h"
+#include "app/player.h"
+#include "sys/sys.h"
 
 int main(void)
 {
     /* The packed binary's shell stub runs it once with MM_PROBE set to learn
      * whether the temporary directory allows executing files. */
-    if (getenv("MM_PROBE"))
+    if (sys_getenv("MM_PROBE"))
         return 0;
     return player_run(&(player_desc){0});
 }

@@ -18,11 +18,32 @@ typedef struct render_lit_uniforms {
         shadow_map, shadow_texel;
 } render_lit_uniforms;
 
+typedef struct render_sky_uniforms {
+    GLint ray_forward, ray_right, ray_up, sun_direction, zenith, horizon;
+} render_sky_uniforms;
+
+typedef struct render_points_uniforms {
+    GLint view_projection, camera, horizon, fog_density, color, pixels_per_metre_at_1m;
+} render_points_uniforms;
+
+typedef struct render_glyph_uniforms {
+    GLint view_projection, camera, horizon, fog_density, color, atlas;
+} render_glyph_uniforms;
+
+typedef struct render_overlay_uniforms {
+    GLint rect, color;
+} render_overlay_uniforms;
+
 static struct {
-    GLuint lit_program, depth_program, sky_program, points_program, glyph_program;
-    GLuint glyph_vertex_array, glyph_buffer, glyph_atlas;
+    GLuint lit_program, depth_program, sky_program, points_program, glyph_program, overlay_program;
+    GLuint glyph_vertex_array, glyph_buffer;
     render_lit_uniforms lit;
+    render_sky_uniforms sky;
+    render_points_uniforms points;
+    render_glyph_uniforms glyph;
+    render_overlay_uniforms overlay;
     GLint depth_view_projection, depth_model;
+    text_renderer text;
     GLuint shadow_framebuffer, shadow_texture;
     GLuint empty_vertex_array, points_vertex_array, points_buffer;
     GLuint white_texture_2d, white_texture_3d;
@@ -32,30 +53,33 @@ static struct {
     GLint target_framebuffer;
 } render;
 
-static void render_lit_locations(void)
+/* Each uniforms struct is GLint fields in the order of its names below
+ * (NUL-separated): one loop looks them all up, once, at precalc. */
+#define RENDER_LIT_NAMES                                                                                          \
+    "u_view_projection\0u_model\0u_shadow_matrix\0u_sun_direction\0u_camera\0u_horizon\0u_tint\0"              \
+    "u_fog_density\0u_unlit\0u_detail\0u_detail_per_m\0u_detail_amount\0u_detail_offset\0u_detail_terrain\0"    \
+    "u_surface\0u_surface_amount\0u_shadow_map\0u_shadow_texel"
+#define RENDER_SKY_NAMES "u_ray_forward\0u_ray_right\0u_ray_up\0u_sun_direction\0u_zenith\0u_horizon"
+#define RENDER_POINTS_NAMES \
+    "u_view_projection\0u_camera\0u_horizon\0u_fog_density\0u_color\0u_pixels_per_metre_at_1m"
+#define RENDER_GLYPH_NAMES "u_view_projection\0u_camera\0u_horizon\0u_fog_density\0u_color\0u_atlas"
+#define RENDER_OVERLAY_NAMES "u_rect\0u_color"
+
+static void render_locate(GLuint program, const char *names, GLint *locations, size_t bytes)
 {
-    GLuint p = render.lit_program;
-    render_lit_uniforms *u = &render.lit;
-#define LOCATE(field) u->field = glGetUniformLocation(p, "u_" #field)
-    LOCATE(view_projection);
-    LOCATE(model);
-    LOCATE(shadow_matrix);
-    LOCATE(sun_direction);
-    LOCATE(camera);
-    LOCATE(horizon);
-    LOCATE(tint);
-    LOCATE(fog_density);
-    LOCATE(unlit);
-    LOCATE(detail);
-    LOCATE(detail_per_m);
-    LOCATE(detail_amount);
-    LOCATE(detail_offset);
-    LOCATE(detail_terrain);
-    LOCATE(surface);
-    LOCATE(surface_amount);
-    LOCATE(shadow_map);
-    LOCATE(shadow_texel);
-#undef LOCATE
+    for (size_t i = 0; i < bytes / sizeof(GLint); i++, names += strlen(names) + 1)
+        locations[i] = glGetUniformLocation(program, names);
+}
+
+#define RENDER_LOCATE(program, names, uniforms) render_locate(program, names, (GLint *)&(uniforms), sizeof(uniforms))
+
+static void render_locations(void)
+{
+    RENDER_LOCATE(render.lit_program, RENDER_LIT_NAMES, render.lit);
+    RENDER_LOCATE(render.sky_program, RENDER_SKY_NAMES, render.sky);
+    RENDER_LOCATE(render.points_program, RENDER_POINTS_NAMES, render.points);
+    RENDER_LOCATE(render.glyph_program, RENDER_GLYPH_NAMES, render.glyph);
+    RENDER_LOCATE(render.overlay_program, RENDER_OVERLAY_NAMES, render.overlay);
 }
 
 bool render_init(void)
@@ -66,10 +90,11 @@ bool render_init(void)
     render.sky_program = gfx_program(shader_sky_vs, shader_sky_fs);
     render.points_program = gfx_program(shader_points_vs, shader_points_fs);
     render.glyph_program = gfx_program(shader_glyph_vs, shader_glyph_fs);
+    render.overlay_program = gfx_program(shader_overlay_vs, shader_overlay_fs);
     if (!render.lit_program || !render.depth_program || !render.sky_program || !render.points_program ||
-        !render.glyph_program)
+        !render.glyph_program || !render.overlay_program || !text_init(&render.text))
         return false;
-    render_lit_locations();
+    render_locations();
     render.depth_view_projection = glGetUniformLocation(render.depth_program, "u_view_projection");
     render.depth_model = glGetUniformLocation(render.depth_program, "u_model");
 
@@ -125,6 +150,8 @@ void render_free(void)
     glDeleteProgram(render.sky_program);
     glDeleteProgram(render.points_program);
     glDeleteProgram(render.glyph_program);
+    glDeleteProgram(render.overlay_program);
+    text_free(&render.text);
     glDeleteBuffers(1, &render.glyph_buffer);
     glDeleteVertexArrays(1, &render.glyph_vertex_array);
     glDeleteFramebuffers(1, &render.shadow_framebuffer);
@@ -209,14 +236,14 @@ static void render_draw_sky(void)
     float tan_y = tanf(f->fov_y * 0.5f), aspect = (float)f->viewport.width / (float)f->viewport.height;
     right = vec3_scale(right, tan_y * aspect);
     up = vec3_scale(up, tan_y);
-    GLuint p = render.sky_program;
-    glUseProgram(p);
-    glUniform3fv(glGetUniformLocation(p, "u_ray_forward"), 1, &forward.x);
-    glUniform3fv(glGetUniformLocation(p, "u_ray_right"), 1, &right.x);
-    glUniform3fv(glGetUniformLocation(p, "u_ray_up"), 1, &up.x);
-    glUniform3fv(glGetUniformLocation(p, "u_sun_direction"), 1, &f->sun_direction.x);
-    glUniform3fv(glGetUniformLocation(p, "u_zenith"), 1, &f->zenith.x);
-    glUniform3fv(glGetUniformLocation(p, "u_horizon"), 1, &f->horizon.x);
+    const render_sky_uniforms *u = &render.sky;
+    glUseProgram(render.sky_program);
+    glUniform3fv(u->ray_forward, 1, &forward.x);
+    glUniform3fv(u->ray_right, 1, &right.x);
+    glUniform3fv(u->ray_up, 1, &up.x);
+    glUniform3fv(u->sun_direction, 1, &f->sun_direction.x);
+    glUniform3fv(u->zenith, 1, &f->zenith.x);
+    glUniform3fv(u->horizon, 1, &f->horizon.x);
     glBindVertexArray(render.empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -311,16 +338,16 @@ void render_points(const void *points, int stride, int count, const float rgba[4
     if (count > RENDER_MAX_POINTS)
         count = RENDER_MAX_POINTS;
     const render_frame *f = &render.frame;
-    GLuint p = render.points_program;
-    glUseProgram(p);
-    glUniformMatrix4fv(glGetUniformLocation(p, "u_view_projection"), 1, GL_FALSE, render.view_projection.m);
-    glUniform3fv(glGetUniformLocation(p, "u_camera"), 1, &f->eye.x);
-    glUniform3fv(glGetUniformLocation(p, "u_horizon"), 1, &f->horizon.x);
-    glUniform1f(glGetUniformLocation(p, "u_fog_density"), f->fog_density);
-    glUniform4fv(glGetUniformLocation(p, "u_color"), 1, rgba);
+    const render_points_uniforms *u = &render.points;
+    glUseProgram(render.points_program);
+    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, render.view_projection.m);
+    glUniform3fv(u->camera, 1, &f->eye.x);
+    glUniform3fv(u->horizon, 1, &f->horizon.x);
+    glUniform1f(u->fog_density, f->fog_density);
+    glUniform4fv(u->color, 1, rgba);
     /* A point of w metres at 1 m covers w * this many pixels. */
     float pixels_per_metre = (float)f->viewport.height / (2.0f * tanf(f->fov_y * 0.5f));
-    glUniform1f(glGetUniformLocation(p, "u_pixels_per_metre_at_1m"), pixels_per_metre);
+    glUniform1f(u->pixels_per_metre_at_1m, pixels_per_metre);
     glBindVertexArray(render.points_vertex_array);
     glBindBuffer(GL_ARRAY_BUFFER, render.points_buffer);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)count * stride, points, GL_STREAM_DRAW);
@@ -334,11 +361,6 @@ void render_points(const void *points, int stride, int count, const float rgba[4
     glDisable(GL_BLEND);
     /* Back to the mesh program for whatever is drawn next. */
     glUseProgram(render.lit_program);
-}
-
-void render_set_glyph_atlas(GLuint atlas)
-{
-    render.glyph_atlas = atlas;
 }
 
 /* Writes the quad of one glyph: its ink cell (FONT_INK_W x FONT_CELL_H font
@@ -365,16 +387,16 @@ static void render_glyph_buffer(const float *vertices, int glyph_count, const fl
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(glyph_count * RENDER_FLOATS_PER_GLYPH * sizeof(float)), vertices,
                  GL_STREAM_DRAW);
     glDisable(GL_CULL_FACE);
-    GLuint p = render.glyph_program;
-    glUseProgram(p);
-    glUniformMatrix4fv(glGetUniformLocation(p, "u_view_projection"), 1, GL_FALSE, render_view_projection().m);
-    glUniform3fv(glGetUniformLocation(p, "u_camera"), 1, &f->eye.x);
-    glUniform3fv(glGetUniformLocation(p, "u_horizon"), 1, &f->horizon.x);
-    glUniform1f(glGetUniformLocation(p, "u_fog_density"), f->fog_density);
-    glUniform4fv(glGetUniformLocation(p, "u_color"), 1, rgba);
-    glUniform1i(glGetUniformLocation(p, "u_atlas"), 3);
+    const render_glyph_uniforms *u = &render.glyph;
+    glUseProgram(render.glyph_program);
+    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, render_view_projection().m);
+    glUniform3fv(u->camera, 1, &f->eye.x);
+    glUniform3fv(u->horizon, 1, &f->horizon.x);
+    glUniform1f(u->fog_density, f->fog_density);
+    glUniform4fv(u->color, 1, rgba);
+    glUniform1i(u->atlas, 3);
     glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_2D, render.glyph_atlas);
+    glBindTexture(GL_TEXTURE_2D, render.text.atlas);
     glDrawArrays(GL_TRIANGLES, 0, glyph_count * 6);
     /* Back to the program of the current pass. */
     glUseProgram(render.pass == RENDER_PASS_SHADOW ? render.depth_program : render.lit_program);
@@ -413,4 +435,58 @@ void render_text(const char *utf8, const mat4 *placement, float height_m, const 
                        quads[i].glyph);
     }
     render_glyph_buffer(vertices, count, rgba);
+}
+
+/* ------------------------------------------------------------ the 2-D layer */
+
+void render_clear(int width, int height)
+{
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, width, height);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void render_fill(gfx_viewport view, float r, float g, float b)
+{
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(view.x, view.y, view.width, view.height);
+    glClearColor(r, g, b, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void render_screen_text(const char *utf8, float x, float y, float scale, int align_flags, const float rgba[4],
+                        gfx_viewport view)
+{
+    text_draw(&render.text, utf8, x, y, scale, align_flags, rgba, view);
+}
+
+void render_screen_text_shadowed(const char *utf8, float x, float y, float scale, int align_flags,
+                                 const float ink[4], const float shadow[4], float offset, gfx_viewport view)
+{
+    text_draw(&render.text, utf8, x + offset, y + offset, scale, align_flags, shadow, view);
+    text_draw(&render.text, utf8, x, y, scale, align_flags, ink, view);
+}
+
+static void render_rect(float x, float y, float w, float h, float r, float g, float b)
+{
+    glUniform4f(render.overlay.rect, x, y, w, h);
+    glUniform4f(render.overlay.color, r, g, b, 1);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+void render_progress_bar(float fraction, int width, int height)
+{
+    gfx_viewport view = gfx_letterbox(width, height);
+    render_clear(width, height);
+    glViewport(view.x, view.y, view.width, view.height);
+    glUseProgram(render.overlay_program);
+    glBindVertexArray(render.empty_vertex_array);
+    /* A thin frame and a fill, centred low on the screen. Coordinates are
+     * normalised device units. */
+    const float x = -0.5f, y = -0.32f, w = 1.0f, h = 0.035f, border = 0.006f;
+    render_rect(x - border, y - border * 1.8f, w + 2 * border, h + 3.6f * border, 0.55f, 0.6f, 0.7f);
+    render_rect(x, y, w, h, 0, 0, 0);
+    render_rect(x, y, w * fraction, h, 0.92f, 0.95f, 1.0f);
 }

@@ -3,16 +3,22 @@
  * One frame is: render_begin (camera, sun, fog), a shadow pass in which the
  * objects that cast shadows draw themselves into the sun's depth map, then
  * the colour pass (sky first, then objects, transparent ones last), then
- * overlays. Objects call render_mesh / render_points and never touch GL
- * state themselves, so the same draw function serves both passes.
+ * the 2-D layer (text on the screen, fills, the precalc bar). Nothing
+ * outside gfx/ and render/ touches GL: objects call render_mesh /
+ * render_points / render_glyphs / render_text, so the same draw function
+ * serves both passes, and the frame composes its screens with the 2-D
+ * calls. Meshes the simulation moves are rewritten (gfx_mesh_update_vertices)
+ * once per frame, before render_begin.
  *
  *     render_begin(&frame);
- *     render_shadow_pass();     models_draw(world, n, &view);  // casters
- *     render_color_pass();      models_draw(world, n, &view);
+ *     render_shadow_pass();     models_draw(world, n, &view, &owner);  // casters
+ *     render_color_pass();      models_draw(world, n, &view, &owner);
  *     render_end();
+ *     render_screen_text("CAPTION", x, y, 3, FONT_ALIGN_CENTER_X, white, viewport);
  *
  * All state is one static struct (sokol habit); render_init makes the
- * programs and the shadow map once, at precalc.
+ * programs (their uniform locations looked up once), the shadow map and
+ * the screen font once, at precalc.
  */
 #ifndef MM_RENDER_H
 #define MM_RENDER_H
@@ -21,6 +27,7 @@
 
 #include "core/mathlib.h"
 #include "gfx/gfx.h"
+#include "render/text.h"
 
 /* Side of the square sun depth map, and the ground it covers. */
 #define RENDER_SHADOW_MAP_SIZE 2048
@@ -89,13 +96,28 @@ typedef struct render_glyph {
 
 #define RENDER_MAX_GLYPHS 4096
 
-/* The font atlas (text/text.h makes it) the glyph pass samples. */
-void render_set_glyph_atlas(GLuint atlas);
 void render_glyphs(const render_glyph *glyphs, int count, const float rgba[4]);
 
 /* A line of text on a sign: placed by `placement` (model space x right,
  * y up, reading towards +z), centred on the origin, glyph cells height_m
  * high. */
 void render_text(const char *utf8, const mat4 *placement, float height_m, const float rgba[4]);
+
+/* ---- the 2-D layer, over whatever is drawn */
+
+/* The whole framebuffer black, depth cleared: where letterbox bars stay. */
+void render_clear(int width, int height);
+/* A flat colour over the picture's viewport (the blue screen, black). */
+void render_fill(gfx_viewport view, float r, float g, float b);
+/* A line of the bitmap font at pixel x, y of the viewport (y down),
+ * `scale` screen pixels per font pixel; alignment is font.h's. */
+void render_screen_text(const char *utf8, float x, float y, float scale, int align_flags, const float rgba[4],
+                        gfx_viewport view);
+/* The same over a dark copy `offset` pixels down and right, which keeps
+ * light text legible on snow and sky. */
+void render_screen_text_shadowed(const char *utf8, float x, float y, float scale, int align_flags,
+                                 const float ink[4], const float shadow[4], float offset, gfx_viewport view);
+/* The classic precalc bar, low on a black screen; fraction 0..1. */
+void render_progress_bar(float fraction, int width, int height);
 
 #endif

@@ -1,8 +1,8 @@
 #include "scene/model.h"
 
-model model_make(const model_class *kind, const void *data, model_bounds bounds)
+model model_make(const model_class *kind, model_bounds bounds)
 {
-    return (model){.kind = kind, .data = data, .scale = 1, .draw_enabled = true, .step_enabled = true,
+    return (model){.kind = kind, .scale = 1, .draw_enabled = true, .step_enabled = true,
                    .bounds = bounds};
 }
 
@@ -84,7 +84,7 @@ void models_step(model *models, int count, float dt, void *world)
             models[i].kind->step(&models[i], dt, world);
 }
 
-int models_draw(const model *models, int count, const scene_view *view)
+int models_draw(const model *models, int count, const scene_view *view, const model_frame *frame)
 {
     int drawn = 0;
     for (int i = 0; i < count; i++) {
@@ -93,7 +93,7 @@ int models_draw(const model *models, int count, const scene_view *view)
             continue;
         if (!model_bounds_visible(model_world_bounds(m), &view->view_projection))
             continue;
-        m->kind->draw(m, view);
+        m->kind->draw(m, view, frame);
         drawn++;
     }
     return drawn;

@@ -8,17 +8,18 @@
  *
  * Two kinds of data, kept apart so the simulated world stays plain data
  * that can be reset, compared and stepped without a GPU:
- *   data     what the object is and never changes while it plays (its mesh,
- *            textures, generated geometry): shared, made at precalc;
  *   world    what changes (particles, cloth, positions): passed to reset and
- *            step as the owner's world struct, which the class knows.
+ *            step as the owner's world struct, which the class knows;
+ *   frame    what a draw needs besides the view (the owner's world and its
+ *            GPU resources): a model_frame, a struct the owner defines and
+ *            scene code passes on without looking in.
  *
  *     static const model_class flag_class = {"flag", flag_reset, flag_step, flag_draw, flag_free};
- *     model flag = model_make(&flag_class, &flag_state, flag_bounds);
+ *     model flag = model_make(&flag_class, flag_bounds);
  *     model_place(&flag, vec3_make(12, 3, -40));
  *     ...
  *     models_step(scene, count, CLOCK_DT_SECONDS, &world);   // one call for the list
- *     models_draw(scene, count, &view);             // skips what the camera cannot see
+ *     models_draw(scene, count, &view, &frame);     // skips what the camera cannot see
  *
  * Stepping belongs to the fixed-step world: a model's state after n steps
  * from reset is the same whatever the frame rate, so stills and seeks agree.
@@ -43,30 +44,29 @@ typedef struct scene_view {
     vec3 horizon;           /* fog colour: the sky at the horizon */
     float fog_density;      /* per metre */
     float time_seconds;     /* film time, for animated textures */
-    const void *world;      /* the simulated state (the owner's world struct) */
-    const void *assets;     /* the owner's GPU resources (meshes, textures) */
 } scene_view;
 
 typedef struct model model;
+/* Defined by the owner of the models (world/objects.h). */
+typedef struct model_frame model_frame;
 
 typedef struct model_class {
     const char *name;
     void (*reset)(model *m, void *world);
     void (*step)(model *m, float dt, void *world);
-    void (*draw)(const model *m, const scene_view *view);
+    void (*draw)(const model *m, const scene_view *view, const model_frame *frame);
     void (*free)(model *m);
 } model_class;
 
 struct model {
     const model_class *kind;
-    const void *data;
     vec3 position;
     float yaw, pitch, scale;
     bool draw_enabled, step_enabled;
     model_bounds bounds;    /* in model space */
 };
 
-model model_make(const model_class *kind, const void *data, model_bounds bounds);
+model model_make(const model_class *kind, model_bounds bounds);
 
 void model_place(model *m, vec3 position);
 void model_move(model *m, vec3 delta);
@@ -87,7 +87,7 @@ bool model_bounds_visible(model_bounds world, const mat4 *view_projection);
 void models_reset(model *models, int count, void *world);
 void models_step(model *models, int count, float dt, void *world);
 /* Returns how many were drawn (the rest were off or outside the view). */
-int models_draw(const model *models, int count, const scene_view *view);
+int models_draw(const model *models, int count, const scene_view *view, const model_frame *frame);
 void models_free(model *models, int count);
 
 #endif

@@ -6,7 +6,7 @@
 
 #include "story/narration.h"
 #include "text/font.h"
-#include "text/text.h"
+#include "render/text.h"
 
 /* The smallest picture the film promises to be readable at. */
 #define SMALL_WIDTH 640

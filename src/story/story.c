@@ -43,11 +43,11 @@ const story_camera_key story_camera_keys[] = {
     /* bar, cut, eye (x, above ground, z), target (x, above ground, z) */
     /* prologue: flying with the plane over the valley; then beside the
      * engine as it fails and smokes, and the door the narrator jumps from
-     * at bar 4.5 (the plane's own space: x left, z ahead) */
+     * at the jump (the plane's own space: x left, z ahead) */
     {0, STORY_CUT | STORY_FOLLOW_PLANE, {5, 3, -16}, {0, 0.5f, 8}},
     {2.5f, 0, {9, 2.5f, -9}, {0, 0, 4}},
     {2.5f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
-    {4.5f, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
+    {STORY_NARRATOR_JUMPS_BAR, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
     {6, 0, {13, 2.5f, -6}, {2, -6, 2}},
     /* flight: hanging under the canopy, low and fast over the snow, then
      * the fall: the last bar drops 20 m to the ground */

@@ -17,6 +17,11 @@
 #define STORY_SECONDS_PER_BAR (60.0f * STORY_BEATS_PER_BAR / STORY_BPM)
 #define STORY_END_BAR 66
 
+/* The prologue's two moments the flight is built on: the engine fails,
+ * then the narrator jumps out of the plane (stage/flight.h). */
+#define STORY_ENGINE_FAILS_BAR 2.0f
+#define STORY_NARRATOR_JUMPS_BAR 4.5f
+
 /* Film time of a bar (and a beat inside it), in seconds. */
 #define STORY_BAR_SECONDS(bar) ((bar) * STORY_SECONDS_PER_BAR)
 
@@ -108,6 +113,12 @@ extern const int story_credits_line_count;
 static inline float story_beat_start_seconds(int beat)
 {
     return STORY_BAR_SECONDS(story_beats[beat].start_bar);
+}
+
+/* Film time the beat ends at: the next beat's start, or the film's end. */
+static inline float story_beat_end_seconds(int beat)
+{
+    return beat + 1 < BEAT_COUNT ? story_beat_start_seconds(beat + 1) : story_end_seconds;
 }
 
 /* The beat playing at film time t (the last beat after the end). */

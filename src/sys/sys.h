@@ -64,6 +64,9 @@ sys_input sys_poll(void);
 /* Monotonic time in microseconds since sys_open. */
 uint64_t sys_time_us(void);
 
+/* An environment variable's value, or 0 (test hooks such as MM_FILM_END). */
+const char *sys_getenv(const char *name);
+
 /* Audio: the callback fills `frames` interleaved stereo float frames. It runs
  * on the audio thread. Returns false (and the film plays silently) when no
  * device can be opened. */

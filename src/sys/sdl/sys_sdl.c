@@ -132,6 +132,11 @@ uint64_t sys_time_us(void)
     return ticks / sys.counter_hz * 1000000u + ticks % sys.counter_hz * 1000000u / sys.counter_hz;
 }
 
+const char *sys_getenv(const char *name)
+{
+    return SDL_getenv(name);
+}
+
 static void SDLCALL sys_audio_trampoline(void *user, Uint8 *stream, int bytes)
 {
     (void)user;

@@ -6,7 +6,7 @@
 
 #include <stdlib.h>
 
-#include "film/soundtrack.h"
+#include "app/soundtrack.h"
 #include "story/story.h"
 
 #define CHUNK 1024

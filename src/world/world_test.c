@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "core/clock.h"
-#include "film/film.h"
+#include "frame/frame.h"
 #include "story/story.h"
 
 /* Two worlds are compared as plain data. The snow and the rain point at

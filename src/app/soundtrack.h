@@ -10,8 +10,8 @@
  *
  * Not thread-safe: the player seeks under the audio lock.
  */
-#ifndef MM_FILM_SOUNDTRACK_H
-#define MM_FILM_SOUNDTRACK_H
+#ifndef MM_APP_SOUNDTRACK_H
+#define MM_APP_SOUNDTRACK_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -28,6 +28,12 @@ typedef struct soundtrack {
 
 void soundtrack_seek(soundtrack *track, int64_t frame);
 void soundtrack_render(soundtrack *track, float *stereo, int frames);
+
+/* The song's length in sample frames. */
+static inline int64_t soundtrack_length_frames(void)
+{
+    return song_length_frames(&song_missing_mesh);
+}
 
 /* Sample frame of a film time, rounded down. */
 static inline int64_t soundtrack_frame_at(int64_t film_us)

@@ -1,13 +1,14 @@
-#include "film/player.h"
+#include "app/player.h"
 
 #include <ctype.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "app/soundtrack.h"
 #include "config.h"
-#include "film/film.h"
-#include "film/soundtrack.h"
-#include "gfx/gl.h"
+#include "frame/frame.h"
+#include "render/render.h"
 #include "story/story.h"
 #include "sys/sys.h"
 
@@ -90,27 +91,18 @@ static int64_t player_clock_now(player_clock *clock, bool paused)
     return clock->film_us;
 }
 
-typedef struct player_precalc {
-    const film_gpu *gpu;
-    bool quit;
-} player_precalc;
-
-static void player_show_progress(float fraction, void *user)
+int64_t player_end_us(void)
 {
-    player_precalc *precalc = user;
-    int width, height;
-    sys_drawable_size(&width, &height);
-    film_draw_progress(precalc->gpu, fraction, width, height);
-    sys_swap();
-    /* Polling keeps the window responsive and lets ESC quit during precalc. */
-    if (sys_poll().quit)
-        precalc->quit = true;
+    const char *override = sys_getenv("MM_FILM_END");
+    double seconds = override ? atof(override) : 0;
+    if (!(seconds > 0))
+        seconds = story_end_seconds;
+    return (int64_t)(seconds * 1e6);
 }
 
 #if MM_DEV
 /* The T overlay: film time, beat and the last frame's time. */
-static void player_draw_overlay(const film_gpu *gpu, const film_world *world, int64_t film_us, double frame_ms,
-                                int width, int height)
+static void player_draw_overlay(const film_world *world, int64_t film_us, double frame_ms, int width, int height)
 {
     char line[128];
     int n = snprintf(line, sizeof line, "%.2f S  BAR %d  ", (double)film_us * 1e-6,
@@ -119,9 +111,8 @@ static void player_draw_overlay(const film_gpu *gpu, const film_world *world, in
         line[n++] = (char)toupper((unsigned char)*id);
     snprintf(line + n, sizeof line - (size_t)n, "  FRAME %.1f MS", frame_ms);
     const float shadow[4] = {0, 0, 0, 0.8f}, ink[4] = {1, 1, 0.6f, 1};
-    glViewport(0, 0, width, height);
-    text_draw(&gpu->text, line, 11, 11, PLAYER_OVERLAY_SCALE, FONT_ALIGN_LEFT, shadow, width, height);
-    text_draw(&gpu->text, line, 10, 10, PLAYER_OVERLAY_SCALE, FONT_ALIGN_LEFT, ink, width, height);
+    render_screen_text_shadowed(line, 10, 10, PLAYER_OVERLAY_SCALE, FONT_ALIGN_LEFT, ink, shadow, 1,
+                                (gfx_viewport){0, 0, width, height});
 }
 #endif
 
@@ -147,11 +138,19 @@ int player_run(const player_desc *desc)
     static film_gpu gpu;
     static film_world world;
     static player_clock clock;
-    player_precalc precalc = {&gpu, false};
-    if (!film_gpu_init(&gpu, player_show_progress, &precalc)) {
-        player_say("the graphics driver rejected a shader");
-        sys_close();
-        return 1;
+    bool quit = false;
+    for (int slice = 0; slice < FRAME_PRECALC_SLICES && !quit; slice++) {
+        if (!frame_precalc_slice(&gpu, slice)) {
+            player_say("the graphics driver rejected a shader");
+            sys_close();
+            return 1;
+        }
+        int width, height;
+        sys_drawable_size(&width, &height);
+        frame_draw_progress(frame_precalc_done(slice), width, height);
+        sys_swap();
+        /* Polling keeps the window responsive and lets ESC quit during precalc. */
+        quit = sys_poll().quit;
     }
     /* The clock starts after precalc, so the film begins at its first
      * frame however long the preparation took. */
@@ -167,8 +166,8 @@ int player_run(const player_desc *desc)
     clock.buffer_frames = sys_audio_buffer_frames();
     player_clock_seek(&clock, desc->start_us);
 
-    const int64_t end_us = film_end_us();
-    bool quit = precalc.quit, paused = false;
+    const int64_t end_us = player_end_us();
+    bool paused = false;
 #if MM_DEV
     bool overlay = false;
     double frame_ms = 0;
@@ -210,13 +209,13 @@ int player_run(const player_desc *desc)
         sys_drawable_size(&width, &height);
 #if MM_DEV
         if (desc->object >= 0)
-            film_draw_object(&gpu, &world, desc->object, film_us, width, height);
+            frame_draw_object(&gpu, &world, desc->object, film_us, width, height);
         else
 #endif
-            film_draw(&gpu, &world, film_us, width, height);
+            frame_draw(&gpu, &world, film_us, width, height);
 #if MM_DEV
         if (overlay)
-            player_draw_overlay(&gpu, &world, film_us, frame_ms, width, height);
+            player_draw_overlay(&world, film_us, frame_ms, width, height);
         uint64_t now_us = sys_time_us();
         frame_ms = (double)(now_us - frame_started_us) * 1e-3;
         frame_started_us = now_us;
@@ -224,7 +223,7 @@ int player_run(const player_desc *desc)
         sys_swap();
     }
     sys_audio_stop();
-    film_gpu_free(&gpu);
+    frame_free(&gpu);
     sys_close();
     return 0;
 }

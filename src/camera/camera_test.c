@@ -4,8 +4,8 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "film/camera.h"
-#include "film/film.h"
+#include "camera/camera.h"
+#include "stage/land.h"
 #include "story/story.h"
 
 #define SAMPLE_S 0.002f
@@ -65,7 +65,7 @@ static void camera_glides_without_jumps_inside_every_shot(void **state)
 
 static void camera_stays_above_the_snow(void **state)
 {
-    const terrain *ground = &film_land_get()->ground;
+    const terrain *ground = &stage_land_get()->ground;
     for (float t = 0; t <= story_end_seconds; t += 0.05f) {
         camera_pose pose = camera_pose_at(t);
         assert_true(pose.eye.y >= terrain_height_at(ground, pose.eye.x, pose.eye.z) + CAMERA_MIN_CLEARANCE_M - 1e-3f);

@@ -1,21 +1,24 @@
-/* film.h — the film: what is simulated, what is drawn, at any film time.
+/* world.h — the film's world: what is simulated at any film time, and the
+ * GPU resources its objects draw with.
  *
  * Two halves, so the simulation can be tested without a GPU:
  *   film_world  plain data stepped at the fixed rate (copyable, comparable):
  *               the clock, the calendar, the beat, every object's model
  *               (placement, on/off) and every simulated object's state;
- *   film_gpu    the GL resources made once at start-up ("precalc").
+ *   film_gpu    the meshes and textures made once at start-up (precalc,
+ *               driven by frame/frame.h).
  *
- *     film_gpu gpu; film_world world;
- *     film_gpu_init(&gpu, show_progress, 0);   // precalc with a progress bar
+ *     film_world world;
  *     film_world_advance(&world, t_us);         // steps from 0 on first use
- *     film_draw(&gpu, &world, t_us, width, height);
+ *     film_objects_draw(&world, &gpu, &view);   // in each of the renderer's passes
  *
- * The objects themselves (their classes, meshes and showcase views) are in
- * film/objects.c; this file runs the story over them.
+ * The objects, one file per family (land_objects.c, flight_objects.c,
+ * weather_objects.c, flag_objects.c, sign_objects.c), are listed in the
+ * table of objects.c with the settings each shows in; world.c runs the
+ * story's calendar over them.
  */
-#ifndef MM_FILM_H
-#define MM_FILM_H
+#ifndef MM_WORLD_H
+#define MM_WORLD_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -25,8 +28,12 @@
 #include "core/clock.h"
 #include "gen/texture.h"
 #include "gfx/gfx.h"
+#include "scene/binary_rain.h"
+#include "scene/flag.h"
 #include "scene/model.h"
-#include "text/text.h"
+#include "scene/smoke.h"
+#include "scene/snow.h"
+#include "story/story.h"
 
 /* Every object of the film, in drawing order (opaque first, transparent
  * last). Each is a model; --object NAME shows one alone. */
@@ -50,25 +57,6 @@ typedef enum film_object_id {
     FILM_OBJECT_COUNT
 } film_object_id;
 
-/* The placeholder film's stage: a flat clearing beside a frozen pond near
- * the middle of the map (the story issue sets the real locations). */
-#define FILM_CLEARING_X 84.0f
-#define FILM_CLEARING_Z (-4.0f)
-
-/* The land every object stands on, generated once (CPU only): the terrain
- * and the ice in its hollows. */
-#include "scene/binary_rain.h"
-#include "scene/flag.h"
-#include "scene/ice.h"
-#include "scene/smoke.h"
-#include "scene/snow.h"
-#include "scene/terrain.h"
-typedef struct film_land {
-    terrain ground;
-    ice_sheet ice;
-} film_land;
-const film_land *film_land_get(void);
-
 /* Every texture the film generates at start-up, described as data: the
  * benchmark builds the same table. */
 typedef enum film_texture_id {
@@ -81,8 +69,6 @@ extern const texture_desc film_textures[FILM_TEXTURE_COUNT];
 #if MM_DEV
 extern const char *const film_texture_names[FILM_TEXTURE_COUNT];
 #endif
-
-
 
 #define FILM_RAIN_GLYPHS BINARY_RAIN_DEFAULT_COUNT
 
@@ -106,55 +92,49 @@ typedef struct film_world {
     float blizzard, blizzard_target;
 } film_world;
 
+/* The CPU copy of a mesh the simulation moves (the flag's cloth): kept
+ * from precalc with its uv and colours, its positions rewritten and
+ * uploaded once a frame. */
+typedef struct film_dynamic_mesh {
+    gfx_vertex *vertices;
+    int vertex_count;
+} film_dynamic_mesh;
+
 typedef struct film_gpu {
-    GLuint overlay_program;
-    GLuint empty_vertex_array;
     gfx_mesh meshes[FILM_OBJECT_COUNT];
+    film_dynamic_mesh dynamic[FILM_OBJECT_COUNT];
     GLuint textures[FILM_TEXTURE_COUNT];
-    text_renderer text;
 #if MM_DEV
     double build_seconds[FILM_OBJECT_COUNT];    /* precalc time per object */
 #endif
 } film_gpu;
 
-/* Called between precalc stages with the fraction done (0..1]. */
-typedef void (*film_progress_fn)(float fraction, void *user);
-
-bool film_gpu_init(film_gpu *gpu, film_progress_fn progress, void *user);
-void film_gpu_free(film_gpu *gpu);
-
 /* Brings the world to film time t by fixed steps; a time before the
  * world's own restarts it from 0, so the result never depends on the path. */
 void film_world_advance(film_world *world, int64_t time_us);
 
-/* Draws the frame at film time t into the bound framebuffer, letterboxed. */
-void film_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, int width, int height);
+/* ---- precalc, one slice at a time (frame/frame.h drives it) */
 
-/* A progress bar for precalc, drawn over a black screen. */
-void film_draw_progress(const film_gpu *gpu, float fraction, int width, int height);
+/* Generates texture i and uploads it. */
+void film_texture_build(film_gpu *gpu, int texture);
+/* Builds object i's mesh (nothing for objects without one). */
+void film_object_build(film_gpu *gpu, int object);
+void film_world_gpu_free(film_gpu *gpu);
 
-/* Film length in microseconds; MM_FILM_END in the environment shortens it
- * (tests of the release play a short film to the end). */
-int64_t film_end_us(void);
-
-/* ---- objects (film/objects.c) */
+/* ---- objects (world/objects.c) */
 
 /* Makes every object's model and resets its state: film time 0. */
 void film_objects_reset(film_world *world);
-/* Builds every object's mesh; progress runs from `from` to `to`. */
-void film_objects_build(film_gpu *gpu, film_progress_fn progress, void *user, float from, float to);
 /* Switches the objects of a setting on and the others off (a story beat
  * begins). */
-#include "story/story.h"
 void film_objects_set_scene(film_world *world, story_setting setting);
-/* The plane's placement at film time t (it flies a fixed circle). */
-mat4 film_plane_matrix_at(float seconds);
-
 /* Eases the weather one step towards its target: snow, wind, the flag. */
 void film_weather_step(film_world *world, float dt);
-
+/* Rewrites the meshes the simulation moves; once per frame, before the
+ * passes. */
+void film_objects_update(const film_world *world, const film_gpu *gpu);
 /* Draws the objects that are on, through the renderer's current pass. */
-void film_objects_draw(const film_world *world, const scene_view *view);
+void film_objects_draw(const film_world *world, const film_gpu *gpu, const scene_view *view);
 
 #if MM_DEV
 /* --object NAME: the index of the object called name, or -1. */
@@ -162,10 +142,6 @@ int film_object_find(const char *name);
 const char *film_object_name(int object);
 /* The world box --object frames for this object. */
 model_bounds film_object_showcase_bounds(const film_world *world, int object);
-/* One object alone, in a neutral grey studio light, the camera circling
- * its bounding box; steps the object's world to t like the film does. */
-void film_draw_object(const film_gpu *gpu, const film_world *world, int object, int64_t time_us, int width,
-                      int height);
 #endif
 
 #endif

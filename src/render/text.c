@@ -1,6 +1,5 @@
-#include "text/text.h"
+#include "render/text.h"
 
-#include "gfx/gfx.h"
 #include "shaders.h"
 
 /* One quad is two triangles of (x, y, u, v) vertices. */
@@ -23,6 +22,9 @@ bool text_init(text_renderer *text)
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float), 0);
     glBindVertexArray(0);
+    text->atlas_unit = glGetUniformLocation(text->program, "u_atlas");
+    text->viewport = glGetUniformLocation(text->program, "u_viewport");
+    text->color = glGetUniformLocation(text->program, "u_color");
     return text->program != 0;
 }
 
@@ -35,7 +37,7 @@ void text_free(text_renderer *text)
 }
 
 void text_draw(const text_renderer *text, const char *utf8, float x, float y, float scale, int align_flags,
-               const float rgba[4], int viewport_width, int viewport_height)
+               const float rgba[4], gfx_viewport view)
 {
     static font_quad quads[TEXT_MAX_GLYPHS];
     static float vertices[TEXT_MAX_GLYPHS * TEXT_FLOATS_PER_GLYPH];
@@ -53,15 +55,16 @@ void text_draw(const text_renderer *text, const char *utf8, float x, float y, fl
             for (int k = 0; k < 4; k++)
                 *v++ = corners[c][k];
     }
+    glViewport(view.x, view.y, view.width, view.height);
     glBindVertexArray(text->vertex_array);
     glBindBuffer(GL_ARRAY_BUFFER, text->vertex_buffer);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((v - vertices) * sizeof(float)), vertices, GL_STREAM_DRAW);
     glUseProgram(text->program);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, text->atlas);
-    glUniform1i(glGetUniformLocation(text->program, "u_atlas"), 0);
-    glUniform2f(glGetUniformLocation(text->program, "u_viewport"), (float)viewport_width, (float)viewport_height);
-    glUniform4f(glGetUniformLocation(text->program, "u_color"), rgba[0], rgba[1], rgba[2], rgba[3]);
+    glUniform1i(text->atlas_unit, 0);
+    glUniform2f(text->viewport, (float)view.width, (float)view.height);
+    glUniform4f(text->color, rgba[0], rgba[1], rgba[2], rgba[3]);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDrawArrays(GL_TRIANGLES, 0, count * 6);

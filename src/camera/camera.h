@@ -6,12 +6,13 @@
  * continuous; a cut is the only jump. Heights in the keys are above the
  * ground (or the ice of a frozen lake), resolved on the film's terrain; the curve is kept above the
  * ground between keys too. A shot marked STORY_FOLLOW_PLANE is keyed in
- * the plane's own space and flies with it.
+ * the plane's own space and flies with it. A pure function of film time
+ * over the story table and the stage (stage/): no state of its own.
  *
  *     camera_pose pose = camera_pose_at(t_seconds);
  */
-#ifndef MM_FILM_CAMERA_H
-#define MM_FILM_CAMERA_H
+#ifndef MM_CAMERA_H
+#define MM_CAMERA_H
 
 #include "core/mathlib.h"
 

@@ -1,4 +1,4 @@
-#include "film/soundtrack.h"
+#include "app/soundtrack.h"
 
 void soundtrack_seek(soundtrack *track, int64_t frame)
 {

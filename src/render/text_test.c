@@ -12,7 +12,7 @@
 
 #include "gfx/gfx.h"
 #include "sys/headless/offscreen.h"
-#include "text/text.h"
+#include "render/text.h"
 
 #define SCALE 3
 
@@ -54,11 +54,10 @@ static uint8_t *render(const char *utf8, float x, float y, int align, int width,
 {
     gfx_target target;
     assert_true(gfx_target_create(&target, width, height));
-    glViewport(0, 0, width, height);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     const float white[4] = {1, 1, 1, 1};
-    text_draw(&text, utf8, x, y, SCALE, align, white, width, height);
+    text_draw(&text, utf8, x, y, SCALE, align, white, (gfx_viewport){0, 0, width, height});
     uint8_t *pixels = malloc((size_t)width * height * 4);
     gfx_target_read(&target, pixels);
     gfx_target_free(&target);

@@ -5,8 +5,8 @@
  * command-line choices and gets the developer keys (space pauses, arrows
  * seek, Home restarts).
  */
-#ifndef MM_FILM_PLAYER_H
-#define MM_FILM_PLAYER_H
+#ifndef MM_APP_PLAYER_H
+#define MM_APP_PLAYER_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -27,6 +27,10 @@ typedef struct player_desc {
  * quit, 1 when no window or OpenGL 3.3 context could be had (after saying
  * so in one line on stderr). */
 int player_run(const player_desc *desc);
+
+/* Film length in microseconds; MM_FILM_END in the environment shortens it
+ * (tests of the release play a short film to the end). */
+int64_t player_end_us(void);
 
 /* One line on stderr, prefixed with the program name, in both builds. */
 void player_say(const char *message);

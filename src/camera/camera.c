@@ -1,6 +1,9 @@
-#include "film/camera.h"
+#include "camera/camera.h"
 
-#include "film/film.h"
+#include <stdbool.h>
+
+#include "stage/flight.h"
+#include "stage/land.h"
 #include "story/story.h"
 
 static float key_seconds(int key)
@@ -8,17 +11,14 @@ static float key_seconds(int key)
     return STORY_BAR_SECONDS(story_camera_keys[key].bar);
 }
 
-/* Whether the shot starting at key `first` flies with the plane. */
-static int camera_follow;
-
 /* A key's point: on the map, x, z and a height above the ground there; in
  * a shot that follows the plane, a point in the plane's own space. */
-static vec3 key_point(const float xhz[3])
+static vec3 key_point(const float xhz[3], bool follow)
 {
-    if (camera_follow)
+    if (follow)
         return vec3_make(xhz[0], xhz[1], xhz[2]);
     /* On a frozen lake the ground to stand on is the ice, not the bed. */
-    const film_land *land = film_land_get();
+    const stage_land *land = stage_land_get();
     vec3 p = terrain_ground_point(&land->ground, xhz[0], xhz[2], xhz[1]);
     const ice_lake *lake = ice_lake_at(&land->ice, xhz[0], xhz[2]);
     if (lake && lake->level_m + xhz[1] > p.y)
@@ -28,22 +28,22 @@ static vec3 key_point(const float xhz[3])
 
 /* Tangent at key k of a shot [first, last]: the slope between its
  * neighbours over their time apart (one-sided at the shot's ends). */
-static vec3 key_tangent(int k, int first, int last, int target)
+static vec3 key_tangent(int k, int first, int last, int target, bool follow)
 {
     int before = k > first ? k - 1 : k, after = k < last ? k + 1 : k;
     if (before == after)
         return vec3_make(0, 0, 0);
-    vec3 a = key_point(target ? story_camera_keys[before].target : story_camera_keys[before].eye);
-    vec3 b = key_point(target ? story_camera_keys[after].target : story_camera_keys[after].eye);
+    vec3 a = key_point(target ? story_camera_keys[before].target : story_camera_keys[before].eye, follow);
+    vec3 b = key_point(target ? story_camera_keys[after].target : story_camera_keys[after].eye, follow);
     return vec3_scale(vec3_sub(b, a), 1.0f / (key_seconds(after) - key_seconds(before)));
 }
 
 /* A shot that follows the plane is carried along by the plane's pose. */
-static camera_pose camera_in_world(camera_pose pose, float seconds)
+static camera_pose camera_in_world(camera_pose pose, float seconds, bool follow)
 {
-    if (!camera_follow)
+    if (!follow)
         return pose;
-    mat4 plane = film_plane_matrix_at(seconds);
+    mat4 plane = stage_plane_matrix_at(seconds);
     pose.eye = mat4_transform_point(&plane, pose.eye);
     pose.target = mat4_transform_point(&plane, pose.target);
     return pose;
@@ -72,25 +72,23 @@ camera_pose camera_pose_at(float seconds)
     while (k + 1 < last && key_seconds(k + 1) <= seconds)
         k++;
     camera_pose pose = {.shot = first};
-    camera_follow = story_camera_keys[first].cut & STORY_FOLLOW_PLANE;
+    /* Whether the shot flies with the plane. */
+    bool follow = story_camera_keys[first].cut & STORY_FOLLOW_PLANE;
     if (k == last) {
-        pose.eye = key_point(story_camera_keys[k].eye);
-        pose.target = key_point(story_camera_keys[k].target);
-        return camera_in_world(pose, seconds);
+        pose.eye = key_point(story_camera_keys[k].eye, follow);
+        pose.target = key_point(story_camera_keys[k].target, follow);
+        return camera_in_world(pose, seconds, follow);
     }
     float t0 = key_seconds(k), t1 = key_seconds(k + 1), span = t1 - t0;
     float u = span > 0 ? (seconds - t0) / span : 0;
     u = u < 0 ? 0 : u > 1 ? 1 : u;
     const story_camera_key *a = &story_camera_keys[k], *b = &story_camera_keys[k + 1];
-    pose.eye = hermite(key_point(a->eye), key_tangent(k, first, last, 0), key_point(b->eye),
-                       key_tangent(k + 1, first, last, 0), u, span);
-    pose.target = hermite(key_point(a->target), key_tangent(k, first, last, 1), key_point(b->target),
-                          key_tangent(k + 1, first, last, 1), u, span);
-    pose = camera_in_world(pose, seconds);
-    const film_land *land = film_land_get();
-    float floor = terrain_height_at(&land->ground, pose.eye.x, pose.eye.z);
-    const ice_lake *lake = ice_lake_at(&land->ice, pose.eye.x, pose.eye.z);
-    floor = (lake && lake->level_m > floor ? lake->level_m : floor) + CAMERA_MIN_CLEARANCE_M;
+    pose.eye = hermite(key_point(a->eye, follow), key_tangent(k, first, last, 0, follow), key_point(b->eye, follow),
+                       key_tangent(k + 1, first, last, 0, follow), u, span);
+    pose.target = hermite(key_point(a->target, follow), key_tangent(k, first, last, 1, follow),
+                          key_point(b->target, follow), key_tangent(k + 1, first, last, 1, follow), u, span);
+    pose = camera_in_world(pose, seconds, follow);
+    float floor = stage_floor_height(pose.eye.x, pose.eye.z) + CAMERA_MIN_CLEARANCE_M;
     if (pose.eye.y < floor)
         pose.eye.y = floor;
     return pose;

@@ -1,0 +1,134 @@
+/* flight_objects.c — the plane, its propeller, its smoke and the narrator
+ * who jumps from it: meshes and draws over the paths of stage/flight.h. */
+#include "world/objects.h"
+
+#include "scene/plane.h"
+#include "stage/flight.h"
+
+#define SMOKE_SEED 13
+
+/* ------------------------------------------------------------ plane */
+
+static void build_plane(geometry *g)
+{
+    plane_build_geometry(&(plane_desc){0}, g);
+}
+
+static void build_propeller(geometry *g)
+{
+    plane_build_propeller(&(plane_desc){0}, g);
+}
+
+/* The model keeps the step's pose, for culling and --object. */
+static void plane_follow(model *m, float seconds)
+{
+    mat4 pose = stage_plane_matrix_at(seconds);
+    model_place(m, vec3_make(pose.m[12], pose.m[13], pose.m[14]));
+    m->yaw = stage_plane_yaw_at(seconds);
+}
+
+static void plane_reset(model *m, void *context)
+{
+    plane_follow(m, 0);
+}
+
+static void plane_step(model *m, float dt, void *context)
+{
+    plane_follow(m, world_step_seconds(context));
+}
+
+static void plane_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    const render_material paint = {.tint = {1, 1, 1, 1}};
+    mat4 placement = stage_plane_matrix_at(view->time_seconds);
+    render_mesh(&frame->gpu->meshes[FILM_OBJECT_PLANE], &placement, &paint);
+}
+
+static void propeller_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    plane_anchors anchors = plane_anchor_points(&(plane_desc){0});
+    float a = stage_propeller_angle_at(view->time_seconds), c = cosf(a), s = sinf(a);
+    const mat4 spin = {{c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, anchors.propeller_pivot.x, anchors.propeller_pivot.y,
+                        anchors.propeller_pivot.z, 1}};
+    mat4 placement = mat4_mul(stage_plane_matrix_at(view->time_seconds), spin);
+    const render_material paint = {.tint = {1, 1, 1, 1}, .double_sided = true};
+    render_mesh(&frame->gpu->meshes[FILM_OBJECT_PROPELLER], &placement, &paint);
+}
+
+static const model_class plane_class = {"plane", plane_reset, plane_step, plane_draw, 0};
+static const model_class propeller_class = {"propeller", plane_reset, plane_step, propeller_draw, 0};
+
+/* ------------------------------------------------------------ the narrator */
+
+static void narrator_follow(model *m, float seconds)
+{
+    mat4 pose;
+    if (!stage_narrator_pose_at(seconds, &pose))
+        pose = stage_plane_matrix_at(seconds);
+    model_place(m, vec3_make(pose.m[12], pose.m[13], pose.m[14]));
+}
+
+static void narrator_reset(model *m, void *context)
+{
+    narrator_follow(m, 0);
+}
+
+static void narrator_step(model *m, float dt, void *context)
+{
+    narrator_follow(m, world_step_seconds(context));
+}
+
+static void narrator_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    mat4 pose;
+    if (!stage_narrator_pose_at(view->time_seconds, &pose))
+        return;
+    const render_material jacket = {.tint = {0.32f, 0.22f, 0.16f, 1}};
+    render_mesh(&frame->gpu->meshes[FILM_OBJECT_STONE], &pose, &jacket);
+}
+
+static const model_class narrator_class = {"narrator", narrator_reset, narrator_step, narrator_draw, 0};
+
+/* ------------------------------------------------------------ smoke */
+
+static void smoke_reset_model(model *m, void *context)
+{
+    smoke_reset(&((film_world *)context)->smoke, SMOKE_SEED);
+    plane_follow(m, 0);
+}
+
+static void smoke_step_model(model *m, float dt, void *context)
+{
+    film_world *world = context;
+    float seconds = world_step_seconds(world);
+    mat4 pose = stage_plane_matrix_at(seconds);
+    vec3 engine = mat4_transform_point(&pose, plane_anchor_points(&(plane_desc){0}).engine);
+    smoke_step(&world->smoke, dt, engine, stage_engine_failed_at(seconds));
+    model_place(m, engine);
+}
+
+static void smoke_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    static float puffs[SMOKE_MAX_PUFFS][4];
+    const smoke_state *smoke = &frame->world->smoke;
+    int count = 0;
+    for (int i = 0; i < SMOKE_MAX_PUFFS; i++) {
+        const smoke_puff *p = &smoke->puffs[i];
+        if (p->age < 0)
+            continue;
+        puffs[count][0] = p->position.x, puffs[count][1] = p->position.y, puffs[count][2] = p->position.z;
+        puffs[count++][3] = p->size;
+    }
+    const float soot[4] = {0.22f, 0.22f, 0.24f, 0.45f};
+    render_points(puffs, sizeof puffs[0], count, soot);
+}
+
+static const model_class smoke_class = {"smoke", smoke_reset_model, smoke_step_model, smoke_draw, 0};
+
+const world_object_desc world_plane_object = {.kind = &plane_class, .build = build_plane, .bounds = {{-5, -2, -4}, {5, 2, 4}}};
+/* A box round the engine the trail of the last seconds stays in (the plane
+ * flies 11 m/s); older puffs outside it are thin by then. */
+const world_object_desc world_smoke_object = {.kind = &smoke_class, .build = 0, .bounds = {{-40, -10, -40}, {40, 20, 40}}};
+const world_object_desc world_narrator_object = {.kind = &narrator_class, .build = 0, .bounds = {{-1, -1, -1}, {1, 1, 1}}};
+/* The propeller disc at the nose, in the airframe's space. */
+const world_object_desc world_propeller_object = {.kind = &propeller_class, .build = build_propeller, .bounds = {{-1.3f, -1.4f, 1.9f}, {1.3f, 1.2f, 2.8f}}};

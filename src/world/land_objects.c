@@ -1,0 +1,190 @@
+/* land_objects.c — the land and what stands on it for good: terrain, the
+ * frozen lakes' ice, the grass, the bushes and the living stone. */
+#include "world/objects.h"
+
+#include <math.h>
+
+#include "scene/bush.h"
+#include "scene/grass.h"
+#include "scene/stone.h"
+#include "stage/land.h"
+
+/* The land: the 3-D rock texture repeats every 24 m on the terrain and is
+ * stretched four times on the ice (SPEC 3.8). */
+#define TERRAIN_MESH_STRIDE 2       /* mesh every other heightmap sample */
+#define ROCK_TEXTURE_PER_M (1.0f / 24.0f)
+#define ICE_TEXTURE_PER_M (1.0f / 96.0f)
+#define GRASS_TUFTS 1500
+#define GRASS_RADIUS_M 25.0f
+#define GRASS_SEED 99
+#define LAND_HALF_M 800.0f          /* the terrain spans 1536 m; its box, with margin */
+
+/* Bushes: distinct shrubs from seeds, placed around the clearing. */
+#define BUSH_COUNT 6
+#define BUSH_RING_RADIUS_M 6.0f
+#define BUSH_FIRST_SEED 3
+
+/* The stone, its surface texture drifting (SPEC 3.8). */
+#define STONE_X 63.0f              /* on the pond's ice, near its east shore */
+#define STONE_Z (-6.0f)
+#define STONE_SINK_M 0.35f          /* how deep the boulder sits in the ice */
+#define STONE_SEED 7
+#define STONE_TEXTURE_DRIFT_M_S vec3_make(0.05f, 0.11f, 0.03f)
+#define STONE_TEXTURE_PER_M 0.35f
+
+/* ------------------------------------------------------------ land */
+
+static void build_terrain(geometry *g)
+{
+    terrain_build_geometry(&stage_land_get()->ground, TERRAIN_MESH_STRIDE, g);
+}
+
+static void terrain_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    const film_gpu *gpu = frame->gpu;
+    const render_material material = {
+        .tint = {1, 1, 1, 1},
+        .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],
+        .detail_per_m = ROCK_TEXTURE_PER_M,
+        .detail_amount = 1,
+        .detail_terrain = true,
+    };
+    mat4 placement = model_matrix(m);
+    render_mesh(&gpu->meshes[FILM_OBJECT_TERRAIN], &placement, &material);
+}
+
+static const model_class terrain_class = {"terrain", 0, 0, terrain_draw, 0};
+
+static void build_ice(geometry *g)
+{
+    ice_build_geometry(&stage_land_get()->ice, g);
+}
+
+static void ice_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    const film_gpu *gpu = frame->gpu;
+    const render_material material = {
+        .tint = {1, 1, 1, 1},
+        .transparent = true,
+        .double_sided = true,
+        .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],
+        .detail_per_m = ICE_TEXTURE_PER_M,
+        .detail_amount = 0.6f,
+    };
+    mat4 placement = model_matrix(m);
+    render_mesh(&gpu->meshes[FILM_OBJECT_ICE], &placement, &material);
+}
+
+static const model_class ice_class = {"ice", 0, 0, ice_draw, 0};
+
+static void build_grass(geometry *g)
+{
+    static vec3 spots[GRASS_TUFTS];
+    const stage_land *land = stage_land_get();
+    int placed = grass_place(&land->ground, &land->ice, GRASS_SEED,
+                             (grass_area){STAGE_CLEARING_X, STAGE_CLEARING_Z, GRASS_RADIUS_M}, GRASS_TUFTS, spots);
+    grass_build_field(spots, placed, GRASS_SEED, g);
+}
+
+static void grass_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    /* Blades a few centimetres wide cast shadows no one would see. */
+    const render_material frozen = {.tint = {1, 1, 1, 1}, .double_sided = true, .no_shadow = true};
+    mat4 placement = model_matrix(m);
+    render_mesh(&frame->gpu->meshes[FILM_OBJECT_GRASS], &placement, &frozen);
+}
+
+static const model_class grass_class = {"grass", 0, 0, grass_draw, 0};
+
+/* ------------------------------------------------------------ bushes */
+
+static void build_bushes(geometry *g)
+{
+    static bush shrub;
+    for (int i = 0; i < BUSH_COUNT; i++) {
+        const bush_desc desc = {.branch_count = 34 + 6 * (i % 3), .joint_count = 9, .thickness = 0.035f,
+                                 .seed = BUSH_FIRST_SEED + (uint64_t)i * 8};
+        bush_generate(&desc, &shrub);
+        int first = g->vertex_count;
+        bush_build_geometry(&shrub, g);
+        float angle = (float)i * (2 * MM_PI / BUSH_COUNT) + 0.4f;
+        float radius = BUSH_RING_RADIUS_M * (0.8f + 0.1f * (float)(i % 4));
+        float x = STAGE_CLEARING_X + sinf(angle) * radius, z = STAGE_CLEARING_Z + cosf(angle) * radius;
+        mat4 placement = mat4_placement(vec3_make(x, stage_ground_height(x, z) - 0.05f, z), angle * 2.3f, 0,
+                                        1.6f + 0.3f * (float)(i % 3));
+        geometry_transform(g, first, &placement);
+    }
+}
+
+static void bushes_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    const render_material bark = {.tint = {1, 1, 1, 1}};
+    world_draw_mesh(m, frame, FILM_OBJECT_BUSHES, &bark);
+}
+
+static const model_class bushes_class = {"bushes", 0, 0, bushes_draw, 0};
+
+/* ------------------------------------------------------------ stone */
+
+static void build_stone(geometry *g)
+{
+    const stone_desc desc = {.seed = STONE_SEED};
+    stone_build_geometry(&desc, g);
+}
+
+static void stone_reset(model *m, void *world)
+{
+    const ice_lake *lake = ice_lake_at(&stage_land_get()->ice, STONE_X, STONE_Z);
+    float floor = lake ? lake->level_m : stage_ground_height(STONE_X, STONE_Z);
+    model_place(m, vec3_make(STONE_X, floor + 1.0f - STONE_SINK_M, STONE_Z));
+}
+
+static void stone_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    const film_gpu *gpu = frame->gpu;
+    const render_material rock = {
+        .tint = {1, 1, 1, 1},
+        .detail_texture = gpu->textures[FILM_TEXTURE_STONE],
+        .detail_per_m = STONE_TEXTURE_PER_M,
+        .detail_amount = 1,
+        /* The texture flows over the surface: the stone looks alive. */
+        .detail_offset = vec3_scale(STONE_TEXTURE_DRIFT_M_S, view->time_seconds),
+    };
+    world_draw_mesh(m, frame, FILM_OBJECT_STONE, &rock);
+    /* Its reflection in the ice: the same stone mirrored about the ice
+     * plane (SPEC 3.8), seen through the translucent layers drawn later.
+     * The mirror turns the winding inside out, hence double-sided. */
+    const ice_lake *lake = ice_lake_at(&stage_land_get()->ice, m->position.x, m->position.z);
+    if (!lake || render_current_pass() != RENDER_PASS_COLOR)
+        return;
+    mat4 mirror = mat4_identity();
+    mirror.m[5] = -1;
+    mirror.m[13] = 2 * lake->level_m;
+    mat4 reflected = mat4_mul(mirror, model_matrix(m));
+    render_material dim = rock;
+    dim.double_sided = true;
+    dim.tint[0] = dim.tint[1] = dim.tint[2] = 0.7f;
+    render_mesh(&frame->gpu->meshes[FILM_OBJECT_STONE], &reflected, &dim);
+}
+
+static const model_class stone_class = {"stone", stone_reset, 0, stone_draw, 0};
+
+const world_object_desc world_terrain_object = {
+    .kind = &terrain_class, .build = build_terrain, .bounds = {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
+    /* The valley in the middle and the mountains around it. */
+    WORLD_SHOWCASE({{-350, -20, -350}, {350, 120, 350}})};
+const world_object_desc world_ice_object = {
+    .kind = &ice_class, .build = build_ice, .bounds = {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
+    /* The pond by the clearing. */
+    WORLD_SHOWCASE({{3, -2, -36}, {69, 2, 24}})};
+const world_object_desc world_grass_object = {
+    .kind = &grass_class, .build = build_grass, .bounds = {{STAGE_CLEARING_X - GRASS_RADIUS_M, 0, STAGE_CLEARING_Z - GRASS_RADIUS_M},
+     {STAGE_CLEARING_X + GRASS_RADIUS_M, 60, STAGE_CLEARING_Z + GRASS_RADIUS_M}},
+    /* A few tufts at the middle of the field. */
+    WORLD_SHOWCASE({{STAGE_CLEARING_X - 2.5f, -0.2f, STAGE_CLEARING_Z - 2.5f}, {STAGE_CLEARING_X + 2.5f, 0.6f, STAGE_CLEARING_Z + 2.5f}})};
+const world_object_desc world_bushes_object = {
+    .kind = &bushes_class, .build = build_bushes, .bounds = {{STAGE_CLEARING_X - BUSH_RING_RADIUS_M * 1.4f, 0, STAGE_CLEARING_Z - BUSH_RING_RADIUS_M * 1.4f},
+     {STAGE_CLEARING_X + BUSH_RING_RADIUS_M * 1.4f, 60, STAGE_CLEARING_Z + BUSH_RING_RADIUS_M * 1.4f}},
+    /* The first bush of the ring. */
+    WORLD_SHOWCASE({{STAGE_CLEARING_X + 0.4f, -0.2f, STAGE_CLEARING_Z + 3.0f}, {STAGE_CLEARING_X + 3.4f, 2.2f, STAGE_CLEARING_Z + 5.8f}})};
+const world_object_desc world_stone_object = {.kind = &stone_class, .build = build_stone, .bounds = {{-1.4f, -1.4f, -1.4f}, {1.4f, 1.4f, 1.4f}}};
