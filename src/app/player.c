@@ -116,114 +116,167 @@ static void player_draw_overlay(const film_world *world, int64_t film_us, double
 }
 #endif
 
-int player_run(const player_desc *desc)
-{
-    sys_desc window = {.fullscreen = !desc->windowed};
-    if (desc->windowed) {
-        window.width = desc->width > 0 ? desc->width : PLAYER_DEFAULT_WIDTH;
-        window.height = desc->height > 0 ? desc->height : PLAYER_DEFAULT_HEIGHT;
-    }
-    sys_result opened = sys_open(&window);
-    if (opened == SYS_NO_DISPLAY) {
-        player_say("no display to open a window on; render stills with missing-mesh-dev --still SECONDS --out FILE.png");
-        sys_close();
-        return 1;
-    }
-    if (opened != SYS_OK || !gl_load(sys_gl_proc)) {
-        player_say("OpenGL 3.3 core is required and this driver does not offer it");
-        sys_close();
-        return 1;
-    }
-
-    static film_gpu gpu;
-    static film_world world;
-    static player_clock clock;
-    bool quit = false;
-    for (int slice = 0; slice < FRAME_PRECALC_SLICES && !quit; slice++) {
-        if (!frame_precalc_slice(&gpu, slice)) {
-            player_say("the graphics driver rejected a shader");
-            sys_close();
-            return 1;
-        }
-        int width, height;
-        sys_drawable_size(&width, &height);
-        frame_draw_progress(frame_precalc_done(slice), width, height);
-        sys_swap();
-        /* Polling keeps the window responsive and lets ESC quit during precalc. */
-        quit = sys_poll().quit;
-    }
-    /* The clock starts after precalc, so the film begins at its first
-     * frame however long the preparation took. */
-    player_clock_seek(&clock, desc->start_us);
+/* Everything the player keeps between the platform's calls. */
+typedef struct player {
+    const player_desc *desc;
+    film_gpu gpu;
+    film_world world;
+    player_clock clock;
+    int precalc_slices;         /* done so far; the film plays once all are */
+    int64_t end_us;
+    bool paused;
+    int status;                 /* the process exit status */
 #if MM_DEV
-    bool mute = desc->mute;
+    bool overlay;
+    double frame_ms;
+    uint64_t frame_started_us;
+#endif
+} player;
+
+static player the_player;
+
+static bool player_init(void *user)
+{
+    player *p = &the_player;
+    if (!gl_load(sys_gl_proc)) {
+        player_say("OpenGL 3.3 core is required and this driver does not offer it");
+        p->status = 1;
+        return false;
+    }
+    p->end_us = player_end_us();
+    return true;
+}
+
+/* The clock starts after precalc, so the film begins at its first frame
+ * however long the preparation took. */
+static void player_start(player *p)
+{
+    player_clock *clock = &p->clock;
+    player_clock_seek(clock, p->desc->start_us);
+#if MM_DEV
+    bool mute = p->desc->mute;
 #else
     const bool mute = false;
 #endif
-    clock.audio = !mute && sys_audio_start(SOUNDTRACK_SAMPLE_RATE, player_audio, &clock);
-    if (!clock.audio && !mute)
+    clock->audio = !mute && sys_audio_start(SOUNDTRACK_SAMPLE_RATE, player_audio, clock);
+    if (!clock->audio && !mute)
         player_say("no audio device; playing silently");
-    clock.buffer_frames = sys_audio_buffer_frames();
-    player_clock_seek(&clock, desc->start_us);
+    clock->buffer_frames = sys_audio_buffer_frames();
+    player_clock_seek(clock, p->desc->start_us);
+#if MM_DEV
+    p->frame_started_us = sys_time_us();
+#endif
+}
 
-    const int64_t end_us = player_end_us();
-    bool paused = false;
-#if MM_DEV
-    bool overlay = false;
-    double frame_ms = 0;
-    uint64_t frame_started_us = sys_time_us();
-#endif
-    while (!quit) {
-        sys_input input = sys_poll();
-        quit = input.quit;
-#if MM_DEV
-        int64_t seek_to = -1;
-        for (int i = 0; i < input.key_count; i++) {
-            int64_t t = seek_to >= 0 ? seek_to : clock.film_us;
-            switch (input.keys[i]) {
-            case SYS_KEY_SPACE:
-                paused = !paused;
-                /* Resume exactly where the picture stopped. */
-                seek_to = t;
-                sys_audio_pause(paused);
-                break;
-            case SYS_KEY_LEFT: seek_to = t - PLAYER_SEEK_SHORT_US; break;
-            case SYS_KEY_RIGHT: seek_to = t + PLAYER_SEEK_SHORT_US; break;
-            case SYS_KEY_DOWN: seek_to = t - PLAYER_SEEK_LONG_US; break;
-            case SYS_KEY_UP: seek_to = t + PLAYER_SEEK_LONG_US; break;
-            case SYS_KEY_HOME: seek_to = 0; break;
-            case SYS_KEY_BRACKET_LEFT: seek_to = paused ? t - PLAYER_FRAME_STEP_US : -1; break;
-            case SYS_KEY_BRACKET_RIGHT: seek_to = paused ? t + PLAYER_FRAME_STEP_US : -1; break;
-            case SYS_KEY_T: overlay = !overlay; break;
-            default: break;
-            }
-        }
-        if (seek_to >= 0)
-            player_clock_seek(&clock, seek_to < end_us ? seek_to : end_us);
-#endif
-        int64_t film_us = player_clock_now(&clock, paused);
-        if (film_us >= end_us)
-            break;
-        film_world_advance(&world, film_us);
-        int width, height;
-        sys_drawable_size(&width, &height);
-#if MM_DEV
-        if (desc->object >= 0)
-            frame_draw_object(&gpu, &world, desc->object, film_us, width, height);
-        else
-#endif
-            frame_draw(&gpu, &world, film_us, width, height);
-#if MM_DEV
-        if (overlay)
-            player_draw_overlay(&world, film_us, frame_ms, width, height);
-        uint64_t now_us = sys_time_us();
-        frame_ms = (double)(now_us - frame_started_us) * 1e-3;
-        frame_started_us = now_us;
-#endif
-        sys_swap();
+/* One slice of precalc, then the progress bar. */
+static bool player_precalc(player *p, int width, int height)
+{
+    if (!frame_precalc_slice(&p->gpu, p->precalc_slices)) {
+        player_say("the graphics driver rejected a shader");
+        p->status = 1;
+        return false;
     }
+    frame_draw_progress(frame_precalc_done(p->precalc_slices), width, height);
+    if (++p->precalc_slices == FRAME_PRECALC_SLICES)
+        player_start(p);
+    return true;
+}
+
+#if MM_DEV
+/* The developer's keys: pause, seek, step, the overlay. */
+static void player_keys(player *p, const sys_input *input)
+{
+    int64_t seek_to = -1;
+    for (int i = 0; i < input->key_count; i++) {
+        int64_t t = seek_to >= 0 ? seek_to : p->clock.film_us;
+        switch (input->keys[i]) {
+        case SYS_KEY_SPACE:
+            p->paused = !p->paused;
+            /* Resume exactly where the picture stopped. */
+            seek_to = t;
+            sys_audio_pause(p->paused);
+            break;
+        case SYS_KEY_LEFT: seek_to = t - PLAYER_SEEK_SHORT_US; break;
+        case SYS_KEY_RIGHT: seek_to = t + PLAYER_SEEK_SHORT_US; break;
+        case SYS_KEY_DOWN: seek_to = t - PLAYER_SEEK_LONG_US; break;
+        case SYS_KEY_UP: seek_to = t + PLAYER_SEEK_LONG_US; break;
+        case SYS_KEY_HOME: seek_to = 0; break;
+        case SYS_KEY_BRACKET_LEFT: seek_to = p->paused ? t - PLAYER_FRAME_STEP_US : -1; break;
+        case SYS_KEY_BRACKET_RIGHT: seek_to = p->paused ? t + PLAYER_FRAME_STEP_US : -1; break;
+        case SYS_KEY_T: p->overlay = !p->overlay; break;
+        default: break;
+        }
+    }
+    if (seek_to >= 0)
+        player_clock_seek(&p->clock, seek_to < p->end_us ? seek_to : p->end_us);
+}
+#endif
+
+/* One display frame: precalc while it lasts, then the film. False ends
+ * the run: the viewer quit, the film ended or precalc failed. */
+static bool player_frame(const sys_input *input, void *user)
+{
+    player *p = &the_player;
+    if (input->quit)
+        return false;
+    int width, height;
+    sys_drawable_size(&width, &height);
+    if (p->precalc_slices < FRAME_PRECALC_SLICES)
+        return player_precalc(p, width, height);
+#if MM_DEV
+    player_keys(p, input);
+#endif
+    int64_t film_us = player_clock_now(&p->clock, p->paused);
+    if (film_us >= p->end_us)
+        return false;
+    film_world_advance(&p->world, film_us);
+#if MM_DEV
+    if (p->desc->object >= 0)
+        frame_draw_object(&p->gpu, &p->world, p->desc->object, film_us, width, height);
+    else
+#endif
+        frame_draw(&p->gpu, &p->world, film_us, width, height);
+#if MM_DEV
+    if (p->overlay)
+        player_draw_overlay(&p->world, film_us, p->frame_ms, width, height);
+    uint64_t now_us = sys_time_us();
+    p->frame_ms = (double)(now_us - p->frame_started_us) * 1e-3;
+    p->frame_started_us = now_us;
+#endif
+    return true;
+}
+
+static void player_cleanup(void *user)
+{
+    player *p = &the_player;
     sys_audio_stop();
-    frame_free(&gpu);
-    sys_close();
-    return 0;
+    if (p->precalc_slices > 0)
+        frame_free(&p->gpu);
+}
+
+int player_run(const player_desc *desc)
+{
+    player *p = &the_player;
+    p->desc = desc;
+    sys_app_desc app = {
+        .window = {.fullscreen = !desc->windowed},
+        .init = player_init,
+        .frame = player_frame,
+        .cleanup = player_cleanup,
+        .user = p,
+    };
+    if (desc->windowed) {
+        app.window.width = desc->width > 0 ? desc->width : PLAYER_DEFAULT_WIDTH;
+        app.window.height = desc->height > 0 ? desc->height : PLAYER_DEFAULT_HEIGHT;
+    }
+    sys_result opened = sys_run(&app);
+    if (opened == SYS_NO_DISPLAY) {
+        player_say("no display to open a window on; render stills with missing-mesh-dev --still SECONDS --out FILE.png");
+        return 1;
+    }
+    if (opened != SYS_OK) {
+        player_say("OpenGL 3.3 core is required and this driver does not offer it");
+        return 1;
+    }
+    return p->status;
 }

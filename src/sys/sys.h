@@ -1,15 +1,19 @@
 /* sys.h — the whole operating-system surface of the intro.
  *
  * One window with an OpenGL 3.3 core context, the keys the film reacts to, an
- * audio device fed by a callback, and a clock. src/sys/sdl/ implements it with
- * SDL2 (Linux); a Win32 implementation goes in src/sys/win32/ behind the same
- * calls. Scene and story code never include a platform header.
+ * audio device fed by a callback, and a clock. The platform owns the main
+ * loop (as sokol_app does): sys_run opens the window, calls the app's init,
+ * then its frame once per display frame with the input since the last one,
+ * then its cleanup. The app never blocks or loops itself, so the same app
+ * runs under SDL's loop, a Win32 message pump or a browser's animation
+ * frames. src/sys/sdl/ implements it with SDL2 (Linux); src/sys/win32/ and
+ * src/sys/web/ go behind the same calls; the Makefile's PLATFORM picks one.
+ * No file outside src/sys/ includes a platform header or calls the OS.
  *
- *     sys_desc desc = {.width = 1280, .height = 720};   // zero = desktop size
- *     if (sys_open(&desc) != SYS_OK) ...
- *     gl_load(sys_gl_proc);
- *     while (!(input = sys_poll()).quit) { ...draw...; sys_swap(); }
- *     sys_close();
+ *     static bool frame(const sys_input *input, void *user) { ...draw...; return !input->quit; }
+ *     sys_app_desc app = {.window = {.width = 1280, .height = 720}, .init = init,
+ *                         .frame = frame, .cleanup = cleanup, .user = &state};
+ *     if (sys_run(&app) != SYS_OK) ...   // no window or no GL 3.3
  *
  * Headless rendering (stills, capture) does not use this layer: see
  * sys/headless/offscreen.h.
@@ -54,6 +58,24 @@ typedef struct sys_input {
     sys_key keys[SYS_MAX_KEYS_PER_POLL];  /* presses since the last poll */
 } sys_input;
 
+/* The app the platform runs. init runs once the window and its GL context
+ * exist (false: stop, cleanup still runs); frame draws one display frame
+ * and returns false when the app is done (the platform swaps after each);
+ * cleanup runs last, before the window closes. */
+typedef struct sys_app_desc {
+    sys_desc window;
+    bool (*init)(void *user);
+    bool (*frame)(const sys_input *input, void *user);
+    void (*cleanup)(void *user);
+    void *user;
+} sys_app_desc;
+
+/* Runs the app to its end; SYS_OK, or why no window could be had (the app
+ * was not started then). */
+sys_result sys_run(const sys_app_desc *app);
+
+/* The pieces sys_run is made of, for the backends and for tests that
+ * drive the platform directly. */
 sys_result sys_open(const sys_desc *desc);
 void sys_close(void);
 void *sys_gl_proc(const char *name);
