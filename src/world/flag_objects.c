@@ -1,6 +1,6 @@
 /* flag_objects.c — the flag on its pole at the edge of the clearing: the
  * cloth simulated by scene/flag.h, its mesh rewritten once a frame. */
-#include "world/objects.h"
+#include "world/family.h"
 
 #include <math.h>
 

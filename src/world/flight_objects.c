@@ -1,6 +1,6 @@
 /* flight_objects.c — the plane, its propeller, its smoke and the narrator
  * who jumps from it: meshes and draws over the paths of stage/flight.h. */
-#include "world/objects.h"
+#include "world/family.h"
 
 #include "scene/plane.h"
 #include "stage/flight.h"

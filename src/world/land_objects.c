@@ -1,6 +1,6 @@
 /* land_objects.c — the land and what stands on it for good: terrain, the
  * frozen lakes' ice, the grass, the bushes and the living stone. */
-#include "world/objects.h"
+#include "world/family.h"
 
 #include <math.h>
 

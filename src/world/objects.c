@@ -4,11 +4,11 @@
  * for meshes the simulation moves, through their update once a frame. */
 #include "world/objects.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "stage/land.h"
+#include "world/family.h"
 
 /* The settings an object shows in, as bits of story_setting. */
 #define IN(setting) (1u << (setting))
@@ -37,17 +37,6 @@ static const world_object_row film_objects[FILM_OBJECT_COUNT] = {
     [FILM_OBJECT_ICE] = {&world_ice_object, IN_MOUNTAINS},
     [FILM_OBJECT_SNOW] = {&world_snow_object, IN_MOUNTAINS},
 };
-
-void world_draw_mesh(const model *m, const model_frame *frame, int object, const render_material *material)
-{
-    mat4 placement = model_matrix(m);
-    render_mesh(&frame->gpu->meshes[object], &placement, material);
-}
-
-float world_label_yaw(vec3 at, const scene_view *view)
-{
-    return atan2f(view->camera.x - at.x, view->camera.z - at.z);
-}
 
 void film_objects_reset(film_world *world)
 {

@@ -1,7 +1,7 @@
 /* sign_objects.c — the engine's messages standing in the world: the
  * missing-model cube where the chalet should be, the square of
  * uninitialised memory, and the digit 2 the fall ends on. */
-#include "world/objects.h"
+#include "world/family.h"
 
 #include <math.h>
 

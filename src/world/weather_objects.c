@@ -2,7 +2,7 @@
  * blizzard that thickens it), and the ones and zeros of the fall. Both
  * fill a box that follows the camera, a function of film time, so the
  * weather stays deterministic. */
-#include "world/objects.h"
+#include "world/family.h"
 
 #include "camera/camera.h"
 #include "text/font.h"
