@@ -112,10 +112,13 @@ $(BUILD)/gen/font_data.h: $(BUILD)/tools/font2c $(FONT_SRC) assets/font/charset.
 	$(BUILD)/tools/font2c -o $@ --charset assets/font/charset.txt $(FONT_SRC) $(if $(TEXT_SRC),--check $(TEXT_SRC))
 
 # ---------------------------------------------------------------- tools (host programs)
+# tools/common/ is what the converters share (a line reader, FILE:LINE
+# errors); every tool links it.
+TOOL_COMMON := $(filter-out %_test.c,$(wildcard tools/common/*.c))
 define TOOL_RULE
-$(BUILD)/tools/$(1): $(filter-out %_test.c,$(wildcard tools/$(1)/*.c)) $(wildcard tools/$(1)/*.h)
+$(BUILD)/tools/$(1): $(filter-out %_test.c,$(wildcard tools/$(1)/*.c)) $(wildcard tools/$(1)/*.h) $(TOOL_COMMON) $(wildcard tools/common/*.h)
 	@mkdir -p $$(dir $$@)
-	$$(CC) $$(STD) $$(WARN) -O2 -g -Itools/$(1) -Isrc -o $$@ $$(filter %.c,$$^) -lm
+	$$(CC) $$(STD) $$(WARN) -O2 -g -Itools/$(1) -Itools/common -Isrc -o $$@ $$(filter %.c,$$^) -lm
 endef
 $(foreach t,$(notdir $(TOOL_DIRS)),$(eval $(call TOOL_RULE,$(t))))
 
@@ -166,10 +169,10 @@ $(BUILD)/tests/tests/%: tests/%.c tests/test_util.h $(BUILD)/dev/libmm.a
 	$(CC) $(DEV_CFLAGS) -Itests -o $@ $< $(BUILD)/dev/libmm.a -lcmocka $(DEV_LIBS)
 
 # A tool's test links with the tool's files except main.c.
-$(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a
+$(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a $(TOOL_COMMON)
 	@mkdir -p $(dir $@)
-	$(CC) $(DEV_CFLAGS) -I$(dir $<) -o $@ $< \
-		$(filter-out %_test.c %/main.c,$(wildcard $(dir $<)*.c)) \
+	$(CC) $(DEV_CFLAGS) -I$(dir $<) -Itools/common -o $@ $< \
+		$(sort $(filter-out %_test.c %/main.c,$(wildcard $(dir $<)*.c)) $(TOOL_COMMON)) \
 		$(BUILD)/dev/libmm.a -lcmocka $(DEV_LIBS)
 
 test: all $(TEST_BINS) $(TOOLS)

@@ -2,6 +2,8 @@
  * chatty rather than small. */
 #include "font2c.h"
 
+#include "tool_text.h"
+
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
@@ -170,11 +172,11 @@ static int font2c_check_steps(const char *path, const font2c_font *font, FILE *e
         uint32_t codepoint = font->codepoint[order[i]];
         if (codepoint - previous > FONT2C_MAX_STEP) {
             char shown[32];
-            fprintf(err,
-                    "%s:%d: %s is %u above the next lower character; the glyph table "
-                    "steps at most %d from one codepoint to the next\n",
-                    path, font->charset_line[order[i]], font2c_describe(codepoint, shown, sizeof shown),
-                    (unsigned)(codepoint - previous), FONT2C_MAX_STEP);
+            tool_say_at(err, path, font->charset_line[order[i]],
+                        "%s is %u above the next lower character; the glyph table "
+                        "steps at most %d from one codepoint to the next\n",
+                        font2c_describe(codepoint, shown, sizeof shown), (unsigned)(codepoint - previous),
+                        FONT2C_MAX_STEP);
             return 1;
         }
         previous = codepoint;
@@ -187,78 +189,75 @@ int font2c_read_charset(const char *path, font2c_font *font, FILE *err)
     char *text = font2c_read_file(path, NULL, err);
     if (!text)
         return 1;
-    int errors = 0, line = 0;
+    int errors = 0;
     font->glyph_count = 0;
     font->grid_columns = 0;
     font->grid_rows = 0;
-    for (char *start = text; *start && errors == 0; line++) {
-        char *end = start + strcspn(start, "\n");
-        char *next = *end ? end + 1 : end;
+    tool_lines lines = {.next = text};
+    const char *start;
+    size_t line_length;
+    while (errors == 0 && tool_next_line(&lines, &start, &line_length)) {
+        const char *end = start + line_length;
         if (end > start && end[-1] == '\r')
             end--;
-        if (*start != '|') {
-            start = next;
+        if (*start != '|')
             continue;
-        }
-        char *close = end - 1;
+        const char *close = end - 1;
         if (close <= start || *close != '|') {
-            fprintf(err, "%s:%d: a row must end with '|' (it marks where trailing spaces end)\n", path,
-                    line + 1);
+            tool_say_at(err, path, lines.line,
+                        "a row must end with '|' (it marks where trailing spaces end)\n");
             errors++;
             break;
         }
         int columns = 0;
-        for (char *p = start + 1; p < close;) {
+        for (const char *p = start + 1; p < close;) {
             uint32_t codepoint;
             int length = font2c_utf8_decode((const unsigned char *)p, (size_t)(close - p), &codepoint);
             char shown[32];
             if (length == 0) {
-                fprintf(err, "%s:%d: invalid UTF-8\n", path, line + 1);
+                tool_say_at(err, path, lines.line, "invalid UTF-8\n");
                 errors++;
                 break;
             }
             p += length;
             if (codepoint < 0x20 || codepoint == 0x7F) {
-                fprintf(err, "%s:%d: control character %s cannot be a glyph\n", path, line + 1,
-                        font2c_describe(codepoint, shown, sizeof shown));
+                tool_say_at(err, path, lines.line, "control character %s cannot be a glyph\n",
+                            font2c_describe(codepoint, shown, sizeof shown));
                 errors++;
                 break;
             }
             if (codepoint > 0xFFFF) {
-                fprintf(err,
-                        "%s:%d: %s is outside the Basic Multilingual Plane, which the "
-                        "runtime's UTF-8 decoder covers\n",
-                        path, line + 1, font2c_describe(codepoint, shown, sizeof shown));
+                tool_say_at(err, path, lines.line, "%s is outside the Basic Multilingual Plane, which the "
+                        "runtime's UTF-8 decoder covers\n", font2c_describe(codepoint, shown, sizeof shown));
                 errors++;
                 break;
             }
             int twin = font2c_find_glyph(font, codepoint);
             if (twin >= 0) {
-                fprintf(err, "%s:%d: %s is listed twice (first on line %d)\n", path, line + 1,
-                        font2c_describe(codepoint, shown, sizeof shown), font->charset_line[twin]);
+                tool_say_at(err, path, lines.line, "%s is listed twice (first on line %d)\n",
+                            font2c_describe(codepoint, shown, sizeof shown), font->charset_line[twin]);
                 errors++;
                 break;
             }
             if (font->glyph_count == FONT2C_MAX_GLYPHS) {
-                fprintf(err, "%s:%d: more than %d characters\n", path, line + 1, FONT2C_MAX_GLYPHS);
+                tool_say_at(err, path, lines.line, "more than %d characters\n", FONT2C_MAX_GLYPHS);
                 errors++;
                 break;
             }
             font->codepoint[font->glyph_count] = codepoint;
-            font->charset_line[font->glyph_count] = line + 1;
+            font->charset_line[font->glyph_count] = lines.line;
             font->grid_column[font->glyph_count] = columns;
             font->grid_row[font->glyph_count] = font->grid_rows;
             font->glyph_count++;
             columns++;
         }
         if (errors == 0 && columns == 0) {
-            fprintf(err, "%s:%d: empty row\n", path, line + 1);
+            tool_say_at(err, path, lines.line, "empty row\n");
             errors++;
         }
         if (columns > font->grid_columns)
             font->grid_columns = columns;
         font->grid_rows++;
-        start = next;
     }
     if (errors == 0 && font->glyph_count == 0) {
         fprintf(err, "%s: no rows of characters (lines that start with '|')\n", path);
@@ -301,14 +300,14 @@ static bool font2c_pbm_read_size(font2c_pbm_reader *r, const char *what, int *va
 {
     font2c_pbm_skip_blank(r);
     if (*r->p < '0' || *r->p > '9') {
-        fprintf(r->err, "%s:%d: expected the image %s (a decimal number)\n", r->path, r->line, what);
+        tool_say_at(r->err, r->path, r->line, "expected the image %s (a decimal number)\n", what);
         return false;
     }
     long number = 0;
     while (*r->p >= '0' && *r->p <= '9' && number <= FONT2C_MAX_IMAGE_SIDE)
         number = number * 10 + (*r->p++ - '0');
     if (number == 0 || number > FONT2C_MAX_IMAGE_SIDE) {
-        fprintf(r->err, "%s:%d: image %s must be 1..%d\n", r->path, r->line, what, FONT2C_MAX_IMAGE_SIDE);
+        tool_say_at(r->err, r->path, r->line, "image %s must be 1..%d\n", what, FONT2C_MAX_IMAGE_SIDE);
         return false;
     }
     *value = (int)number;
@@ -323,12 +322,12 @@ static int font2c_pbm_read_raster(font2c_pbm_reader *r, int width, int height, u
     for (int i = 0; i < count; i++) {
         font2c_pbm_skip_blank(r);
         if (*r->p == '\0') {
-            fprintf(r->err, "%s:%d: the raster ends after %d of %d pixels\n", r->path, r->line, i, count);
+            tool_say_at(r->err, r->path, r->line, "the raster ends after %d of %d pixels\n", i, count);
             return 1;
         }
         if (*r->p != '0' && *r->p != '1') {
-            fprintf(r->err, "%s:%d: unexpected '%c' in the raster (only 0 and 1 may appear)\n", r->path,
-                    r->line, *r->p >= 0x20 && *r->p < 0x7F ? *r->p : '?');
+            tool_say_at(r->err, r->path, r->line, "unexpected '%c' in the raster (only 0 and 1 may appear)\n",
+                        *r->p >= 0x20 && *r->p < 0x7F ? *r->p : '?');
             return 1;
         }
         ink[i] = (uint8_t)(*r->p++ - '0');
@@ -336,7 +335,7 @@ static int font2c_pbm_read_raster(font2c_pbm_reader *r, int width, int height, u
     }
     font2c_pbm_skip_blank(r);
     if (*r->p != '\0') {
-        fprintf(r->err, "%s:%d: data after the last of %d pixels\n", r->path, r->line, count);
+        tool_say_at(r->err, r->path, r->line, "data after the last of %d pixels\n", count);
         return 1;
     }
     return 0;
@@ -371,20 +370,19 @@ static int font2c_cut_glyphs(const char *path, font2c_font *font, int width, con
                     continue;
                 any_ink = true;
                 if (g < 0) {
-                    fprintf(err,
-                            "%s:%d: pixel (%d, %d) is inked in cell (column %d, row %d), "
-                            "which the charset leaves empty\n",
-                            path, pixel_line[pixel], column * FONT2C_CELL_W + x, row * FONT2C_CELL_H + y,
-                            column, row);
+                    tool_say_at(err, path, pixel_line[pixel],
+                                "pixel (%d, %d) is inked in cell (column %d, row %d), "
+                                "which the charset leaves empty\n",
+                            column * FONT2C_CELL_W + x, row * FONT2C_CELL_H + y, column, row);
                     free(cell_glyph);
                     return errors + 1;
                 }
                 if (x >= FONT2C_INK_W) {
-                    fprintf(err,
-                            "%s:%d: glyph %s draws in column %d of its cell (pixel %d, %d); "
+                    tool_say_at(err, path, pixel_line[pixel],
+                                "glyph %s draws in column %d of its cell (pixel %d, %d); "
                             "that column is the letter gap and must stay blank\n",
-                            path, pixel_line[pixel], font2c_describe(font->codepoint[g], shown, sizeof shown),
-                            x, column * FONT2C_CELL_W + x, row * FONT2C_CELL_H + y);
+                            font2c_describe(font->codepoint[g], shown, sizeof shown), x,
+                            column * FONT2C_CELL_W + x, row * FONT2C_CELL_H + y);
                     free(cell_glyph);
                     return errors + 1;
                 }
@@ -580,7 +578,7 @@ static int font2c_check_literal(const char *path, const font2c_literal *literal,
         int length = font2c_utf8_decode((const unsigned char *)literal->bytes + i,
                                         (size_t)(literal->length - i), &codepoint);
         if (length == 0) {
-            fprintf(err, "%s:%d: invalid UTF-8 in a string literal\n", path, literal->line[i]);
+            tool_say_at(err, path, literal->line[i], "invalid UTF-8 in a string literal\n");
             return 1;
         }
         if (codepoint != '\n' && font2c_find_glyph(font, codepoint) < 0 && unsupported++ == 0) {
@@ -593,8 +591,8 @@ static int font2c_check_literal(const char *path, const font2c_literal *literal,
         return 0;
     char shown[32], capital[32];
     uint32_t upper = font2c_capital_of(first);
-    fprintf(err, "%s:%d: unsupported character %s", path, first_line,
-            font2c_describe(first, shown, sizeof shown));
+    tool_say_at(err, path, first_line, "unsupported character %s",
+                font2c_describe(first, shown, sizeof shown));
     if (upper != FONT2C_NO_CODEPOINT && font2c_find_glyph(font, upper) >= 0)
         fprintf(err, "; the font has capitals only, write %s",
                 font2c_describe(upper, capital, sizeof capital));
@@ -664,7 +662,7 @@ int font2c_check_source(const char *path, const font2c_font *font, FILE *err)
                 if (*p == '\\') {
                     p++;
                     if (!font2c_read_escape(&p, &line, &literal)) {
-                        fprintf(err, "%s:%d: malformed escape sequence\n", path, line);
+                        tool_say_at(err, path, line, "malformed escape sequence\n");
                         free(text);
                         return errors + 1;
                     }
@@ -673,14 +671,14 @@ int font2c_check_source(const char *path, const font2c_font *font, FILE *err)
                 }
             }
             if (*p != '"') {
-                fprintf(err, "%s:%d: unterminated string literal\n", path, start_line);
+                tool_say_at(err, path, start_line, "unterminated string literal\n");
                 free(text);
                 return errors + 1;
             }
             p++;
             if (literal.overflow) {
-                fprintf(err, "%s:%d: string literal longer than %d bytes\n", path, start_line,
-                        FONT2C_MAX_LITERAL);
+                tool_say_at(err, path, start_line, "string literal longer than %d bytes\n",
+                            FONT2C_MAX_LITERAL);
                 free(text);
                 return errors + 1;
             }

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tool_text.h"
+
 #define GGR_HEADER "GIMP Gradient"
 #define GGR_NAME_PREFIX "Name:"
 #define GGR_LINE_MAX 4096
@@ -50,38 +52,22 @@ static const char *const ggr_reserved_symbols[] = {
 /* ------------------------------------------------------------ reading lines */
 
 typedef struct ggr_reader {
-    const char *next; /* start of the next line, NULL at the end */
-    int line;         /* number of the line last read, 1-based */
+    tool_lines lines;
     const char *path;
     char *error;
 } ggr_reader;
 
-static bool ggr_fail(const ggr_reader *reader, int line, const char *format, ...)
-{
-    int used = snprintf(reader->error, GGR_ERROR_MAX, "%s:%d: ", reader->path, line);
-    if (used < 0 || used >= GGR_ERROR_MAX)
-        return false;
-    va_list args;
-    va_start(args, format);
-    vsnprintf(reader->error + used, (size_t)(GGR_ERROR_MAX - used), format, args);
-    va_end(args);
-    return false;
-}
+#define ggr_fail(reader, line, ...) tool_fail_at((reader)->error, GGR_ERROR_MAX, (reader)->path, line, __VA_ARGS__)
 
 /* The next line without its line ending and trailing blanks; false at the
    end of the text, or with *too_long set for an overlong line. */
 static bool ggr_read_line(ggr_reader *reader, char line[GGR_LINE_MAX], bool *too_long)
 {
     *too_long = false;
-    if (!reader->next || !*reader->next)
+    const char *start;
+    size_t length;
+    if (!tool_next_line(&reader->lines, &start, &length))
         return false;
-    const char *start = reader->next;
-    const char *end = strchr(start, '\n');
-    reader->next = end ? end + 1 : NULL;
-    if (!end)
-        end = start + strlen(start);
-    reader->line++;
-    size_t length = (size_t)(end - start);
     while (length > 0 && isspace((unsigned char)start[length - 1]))
         length--;
     if (length >= GGR_LINE_MAX) {
@@ -100,8 +86,8 @@ static bool ggr_expect_line(ggr_reader *reader, char line[GGR_LINE_MAX], const c
     if (ggr_read_line(reader, line, &too_long))
         return true;
     if (too_long)
-        return ggr_fail(reader, reader->line, "line longer than %d characters", GGR_LINE_MAX - 1);
-    return ggr_fail(reader, reader->line + 1, "file ends before %s", missing);
+        return ggr_fail(reader, reader->lines.line, "line longer than %d characters", GGR_LINE_MAX - 1);
+    return ggr_fail(reader, reader->lines.line + 1, "file ends before %s", missing);
 }
 
 static int ggr_split_fields(char *line, char *fields[GGR_FIELDS_MAX])
@@ -123,10 +109,10 @@ static bool ggr_parse_double(const ggr_reader *reader, const char *text, int fie
     errno = 0;
     double value = strtod(text, &end);
     if (end == text || *end || errno == ERANGE || !isfinite(value))
-        return ggr_fail(reader, reader->line, "%s '%s' is not a number", ggr_field_names[field],
+        return ggr_fail(reader, reader->lines.line, "%s '%s' is not a number", ggr_field_names[field],
                         text);
     if (value < 0.0 || value > 1.0)
-        return ggr_fail(reader, reader->line, "%s %s is outside 0..1", ggr_field_names[field],
+        return ggr_fail(reader, reader->lines.line, "%s %s is outside 0..1", ggr_field_names[field],
                         text);
     *out = value;
     return true;
@@ -139,7 +125,7 @@ static bool ggr_parse_choice(const ggr_reader *reader, const char *text, int fie
     errno = 0;
     long value = strtol(text, &end, 10);
     if (end == text || *end || errno == ERANGE || value < 0 || value > last)
-        return ggr_fail(reader, reader->line, "%s '%s' is not one of 0..%d (%s)",
+        return ggr_fail(reader, reader->lines.line, "%s '%s' is not one of 0..%d (%s)",
                         ggr_field_names[field], text, last, choices);
     *out = (int)value;
     return true;
@@ -185,7 +171,7 @@ static bool ggr_parse_segment(ggr_reader *reader, char *line, int index, ggr_joi
     char *fields[GGR_FIELDS_MAX];
     int field_count = ggr_split_fields(line, fields);
     if (field_count != GGR_FIELDS_OLD && field_count != GGR_FIELDS_2_10)
-        return ggr_fail(reader, reader->line,
+        return ggr_fail(reader, reader->lines.line,
                         "segment %d has %d fields, expected %d (left middle right, left RGBA, "
                         "right RGBA, blend, coloring) or %d (plus left and right colour types)",
                         index + 1, field_count, GGR_FIELDS_OLD, GGR_FIELDS_2_10);
@@ -213,15 +199,15 @@ static bool ggr_parse_segment(ggr_reader *reader, char *line, int index, ggr_joi
 
     double left = numbers[GGR_LEFT], middle = numbers[GGR_MIDDLE], right = numbers[GGR_RIGHT];
     if (left > middle || middle > right)
-        return ggr_fail(reader, reader->line,
+        return ggr_fail(reader, reader->lines.line,
                         "positions out of order: left %s, middle %s, right %s "
                         "(need left <= middle <= right)",
                         fields[GGR_LEFT], fields[GGR_MIDDLE], fields[GGR_RIGHT]);
     if (index == 0 && left != 0.0)
-        return ggr_fail(reader, reader->line, "the first segment starts at %s, not at 0",
+        return ggr_fail(reader, reader->lines.line, "the first segment starts at %s, not at 0",
                         fields[GGR_LEFT]);
     if (index > 0 && left != previous->position)
-        return ggr_fail(reader, reader->line,
+        return ggr_fail(reader, reader->lines.line,
                         "segment %d starts at %s but segment %d ends at %s: "
                         "segments must follow each other without gap or overlap",
                         index + 1, fields[GGR_LEFT], index, previous->text);
@@ -242,14 +228,14 @@ static bool ggr_parse_segment(ggr_reader *reader, char *line, int index, ggr_joi
         ggr_flatten_color(&numbers[GGR_LEFT_RGBA + 4 * side], color_types[side],
                           segment->rgba[side]);
         if (color_types[side] != GGR_COLOR_FIXED && !out->context_color_line)
-            out->context_color_line = reader->line;
+            out->context_color_line = reader->lines.line;
     }
     return true;
 }
 
 bool ggr_parse(const char *text, const char *path, ggr_gradient *out, char error[GGR_ERROR_MAX])
 {
-    ggr_reader reader = { text, 0, path, error };
+    ggr_reader reader = {{text, 0}, path, error};
     char line[GGR_LINE_MAX];
     memset(out, 0, sizeof *out);
     error[0] = '\0';
@@ -257,7 +243,7 @@ bool ggr_parse(const char *text, const char *path, ggr_gradient *out, char error
     if (!ggr_expect_line(&reader, line, "the '" GGR_HEADER "' line"))
         return false;
     if (strcmp(line, GGR_HEADER) != 0)
-        return ggr_fail(&reader, reader.line, "not a GIMP gradient: expected '%s', found '%.64s'",
+        return ggr_fail(&reader, reader.lines.line, "not a GIMP gradient: expected '%s', found '%.64s'",
                         GGR_HEADER, line);
 
     if (!ggr_expect_line(&reader, line, "the segment count"))
@@ -275,7 +261,7 @@ bool ggr_parse(const char *text, const char *path, ggr_gradient *out, char error
             return false;
     } /* else the old format, which goes straight on with the count */
 
-    int count_line = reader.line;
+    int count_line = reader.lines.line;
     char *end;
     errno = 0;
     long count = strtol(line, &end, 10);
@@ -295,18 +281,18 @@ bool ggr_parse(const char *text, const char *path, ggr_gradient *out, char error
             return false;
     }
     if (previous.position != 1.0)
-        return ggr_fail(&reader, reader.line, "the last segment ends at %s, not at 1",
+        return ggr_fail(&reader, reader.lines.line, "the last segment ends at %s, not at 1",
                         previous.text);
 
     bool too_long;
     while (ggr_read_line(&reader, line, &too_long))
         if (line[0])
-            return ggr_fail(&reader, reader.line,
+            return ggr_fail(&reader, reader.lines.line,
                             "text after the %ld segments announced on line %d "
                             "(wrong segment count?)",
                             count, count_line);
     if (too_long)
-        return ggr_fail(&reader, reader.line, "line longer than %d characters", GGR_LINE_MAX - 1);
+        return ggr_fail(&reader, reader.lines.line, "line longer than %d characters", GGR_LINE_MAX - 1);
     return true;
 }
 

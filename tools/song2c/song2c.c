@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tool_text.h"
+
 #define SONG2C_LINE_MAX 8192
 #define SONG2C_TOKENS_MAX 1400
 #define SONG2C_COMMENT '#'
@@ -79,8 +81,7 @@ static const char *const song2c_kind_units[SONG_KIND_COUNT] = {
 /* ------------------------------------------------------------ reading lines */
 
 typedef struct song2c_reader {
-    const char *next; /* start of the next line, NULL at the end */
-    int line;         /* number of the line last read, 1-based */
+    tool_lines lines;
     const char *path;
     char *error;
     char buffer[SONG2C_LINE_MAX];
@@ -88,19 +89,9 @@ typedef struct song2c_reader {
     int count; /* tokens on the line last read */
 } song2c_reader;
 
-static bool song2c_fail_at(const song2c_reader *reader, int line, const char *format, ...)
-{
-    int used = snprintf(reader->error, SONG2C_ERROR_MAX, "%s:%d: ", reader->path, line);
-    if (used < 0 || used >= SONG2C_ERROR_MAX)
-        return false;
-    va_list args;
-    va_start(args, format);
-    vsnprintf(reader->error + used, (size_t)(SONG2C_ERROR_MAX - used), format, args);
-    va_end(args);
-    return false;
-}
-
-#define song2c_fail(reader, ...) song2c_fail_at(reader, (reader)->line, __VA_ARGS__)
+#define song2c_fail_at(reader, line, ...) \
+    tool_fail_at((reader)->error, SONG2C_ERROR_MAX, (reader)->path, line, __VA_ARGS__)
+#define song2c_fail(reader, ...) song2c_fail_at(reader, (reader)->lines.line, __VA_ARGS__)
 
 /* Reads the next line that has tokens (comments and blank lines skipped).
    False at the end of the text, or with the error set when a line is too
@@ -108,14 +99,9 @@ static bool song2c_fail_at(const song2c_reader *reader, int line, const char *fo
 static bool song2c_next_line(song2c_reader *reader, bool *failed)
 {
     *failed = false;
-    while (reader->next && *reader->next) {
-        const char *start = reader->next;
-        const char *end = strchr(start, '\n');
-        reader->next = end ? end + 1 : NULL;
-        if (!end)
-            end = start + strlen(start);
-        reader->line++;
-        size_t length = (size_t)(end - start);
+    const char *start;
+    size_t length;
+    while (tool_next_line(&reader->lines, &start, &length)) {
         if (length >= SONG2C_LINE_MAX) {
             *failed = true;
             return song2c_fail(reader, "line longer than %d characters", SONG2C_LINE_MAX - 1);
@@ -338,7 +324,7 @@ static bool song2c_parse_param(song2c_reader *reader, song2c_instrument *instrum
         return song2c_fail(reader, "unknown instrument parameter '%s'", name);
     if (set_on_line[param])
         return song2c_fail(reader, "%s is set twice (first on line %d)", name, set_on_line[param]);
-    set_on_line[param] = reader->line;
+    set_on_line[param] = reader->lines.line;
 
     int kind = song2c_params[param].kind;
     if (kind == SONG_KIND_WAVE || kind == SONG_KIND_FILTER) {
@@ -371,7 +357,7 @@ static bool song2c_parse_param(song2c_reader *reader, song2c_instrument *instrum
 
 static bool song2c_parse_instrument(song2c_reader *reader, song2c_song *parsed)
 {
-    int header_line = reader->line;
+    int header_line = reader->lines.line;
     if (reader->count != 2 && !(reader->count == 4 && !strcmp(reader->tokens[2], "from")))
         return song2c_fail(reader, "an instrument starts 'instrument NAME' or 'instrument NAME from OTHER'");
     const char *name = reader->tokens[1];
@@ -418,7 +404,7 @@ static bool song2c_parse_instrument(song2c_reader *reader, song2c_song *parsed)
     }
     /* instrument->name, not name: reading lines reused the line buffer. */
     return failed ? false
-                  : song2c_fail_at(reader, reader->line + 1,
+                  : song2c_fail_at(reader, reader->lines.line + 1,
                                    "file ends inside instrument '%s' (line %d): 'end' missing",
                                    instrument->name, header_line);
 }
@@ -506,7 +492,7 @@ static bool song2c_parse_lane(song2c_reader *reader, song2c_song *parsed, song2c
 
 static bool song2c_parse_pattern(song2c_reader *reader, song2c_song *parsed)
 {
-    int header_line = reader->line;
+    int header_line = reader->lines.line;
     if (reader->count != 4)
         return song2c_fail(reader, "a pattern starts 'pattern NAME INSTRUMENT STEP' (STEP like 1/16)");
     const char *name = reader->tokens[1];
@@ -548,7 +534,7 @@ static bool song2c_parse_pattern(song2c_reader *reader, song2c_song *parsed)
             return false;
     }
     return failed ? false
-                  : song2c_fail_at(reader, reader->line + 1,
+                  : song2c_fail_at(reader, reader->lines.line + 1,
                                    "file ends inside pattern '%s' (line %d): 'end' missing", pattern->name,
                                    header_line);
 }
@@ -577,7 +563,7 @@ static bool song2c_parse_bar_range(song2c_reader *reader, const song2c_song *par
 
 static bool song2c_parse_arrangement(song2c_reader *reader, song2c_song *parsed)
 {
-    int header_line = reader->line;
+    int header_line = reader->lines.line;
     if (reader->count != 1)
         return song2c_fail(reader, "'arrange' stands alone on its line");
     if (!parsed->track_count || !parsed->bar_count)
@@ -628,7 +614,7 @@ static bool song2c_parse_arrangement(song2c_reader *reader, song2c_song *parsed)
         }
     }
     return failed ? false
-                  : song2c_fail_at(reader, reader->line + 1,
+                  : song2c_fail_at(reader, reader->lines.line + 1,
                                    "file ends inside 'arrange' (line %d): 'end' missing", header_line);
 }
 
@@ -698,7 +684,7 @@ static bool song2c_parse_statement(song2c_reader *reader, song2c_song *parsed, b
     if (!strcmp(keyword, "delay")) {
         if (!song2c_expect_arguments(reader, 3, "delay TIME FEEDBACK DAMPING, e.g. delay 3/16 0.4 0.3"))
             return false;
-        parsed->delay_line = reader->line;
+        parsed->delay_line = reader->lines.line;
         if (!song2c_parse_fraction(reader->tokens[1], &parsed->delay_ticks))
             return song2c_fail(reader, "delay time '%s' is not a fraction of a bar like 3/16",
                                reader->tokens[1]);
@@ -770,7 +756,7 @@ bool song2c_parse(const char *text, const char *path, song2c_song *out, char err
 {
     static song2c_reader reader; /* large token buffers: not on the stack */
     memset(&reader, 0, sizeof reader);
-    reader.next = text;
+    reader.lines.next = text;
     reader.path = path;
     reader.error = error;
     memset(out, 0, sizeof *out);
@@ -791,7 +777,7 @@ bool song2c_parse(const char *text, const char *path, song2c_song *out, char err
             return false;
     if (failed)
         return false;
-    int end_line = reader.line + 1;
+    int end_line = reader.lines.line + 1;
     if (!out->tempo)
         return song2c_fail_at(&reader, end_line, "the song gives no 'tempo'");
     if (!out->bar_count)
