@@ -116,11 +116,6 @@ static double brightness(const float *x, double from, double to)
     return difference / (sum + 1e-30);
 }
 
-static double beat_end_seconds(int beat)
-{
-    return beat + 1 < BEAT_COUNT ? story_beat_start_seconds(beat + 1) : story_end_seconds;
-}
-
 /* ------------------------------------------------------------ exactness */
 
 static void song_renders_identically_twice(void **state)
@@ -281,7 +276,7 @@ static void sections_are_loud_enough_and_never_too_loud(void **state)
     for (int beat = 0; beat < BEAT_COUNT; beat++) {
         if (beat == BEAT_SEGFAULT)
             continue; /* a hit and silence: tested below */
-        double db = rms_db(mix, story_beat_start_seconds(beat), beat_end_seconds(beat));
+        double db = rms_db(mix, story_beat_start_seconds(beat), story_beat_end_seconds(beat));
         if (db < SECTION_MIN_DB || db > SECTION_MAX_DB)
             fail_msg("%s is %.1f dBFS RMS, outside %.0f..%.0f", story_beats[beat].id, db, SECTION_MIN_DB,
                      SECTION_MAX_DB);
@@ -347,19 +342,19 @@ static void missing_mesh_arrives_suddenly(void **state)
 
 static void memory_is_darker_than_the_journey_and_the_fall_brighter(void **state)
 {
-    double journey = brightness(mix, story_beat_start_seconds(BEAT_JOURNEY), beat_end_seconds(BEAT_JOURNEY));
-    double memory = brightness(mix, story_beat_start_seconds(BEAT_MEMORY), beat_end_seconds(BEAT_MEMORY));
-    double fall = brightness(mix, story_beat_start_seconds(BEAT_FALL), beat_end_seconds(BEAT_FALL));
+    double journey = brightness(mix, story_beat_start_seconds(BEAT_JOURNEY), story_beat_end_seconds(BEAT_JOURNEY));
+    double memory = brightness(mix, story_beat_start_seconds(BEAT_MEMORY), story_beat_end_seconds(BEAT_MEMORY));
+    double fall = brightness(mix, story_beat_start_seconds(BEAT_FALL), story_beat_end_seconds(BEAT_FALL));
     assert_true(memory < journey / 1.5);
     assert_true(fall > 2 * memory);
 }
 
 static void cold_opening_is_quieter_than_the_journey(void **state)
 {
-    double prologue = rms_db(mix, 0, beat_end_seconds(BEAT_PROLOGUE));
+    double prologue = rms_db(mix, 0, story_beat_end_seconds(BEAT_PROLOGUE));
     double wilderness =
-        rms_db(mix, story_beat_start_seconds(BEAT_WILDERNESS), beat_end_seconds(BEAT_WILDERNESS));
-    double journey = rms_db(mix, story_beat_start_seconds(BEAT_JOURNEY), beat_end_seconds(BEAT_JOURNEY));
+        rms_db(mix, story_beat_start_seconds(BEAT_WILDERNESS), story_beat_end_seconds(BEAT_WILDERNESS));
+    double journey = rms_db(mix, story_beat_start_seconds(BEAT_JOURNEY), story_beat_end_seconds(BEAT_JOURNEY));
     assert_true(prologue < journey - 3);
     assert_true(wilderness < journey - 3);
 }
