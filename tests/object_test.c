@@ -5,6 +5,8 @@
  * with no check here fails: a new object needs a look of its own. */
 #include "test_util.h"
 
+#include <math.h>
+
 typedef struct pixel_counts {
     double total;
     double white;       /* snow, frost, paint: every channel > 200 */
@@ -13,7 +15,10 @@ typedef struct pixel_counts {
     double red;         /* the plane's livery */
     double magenta;     /* the missing-mesh checker */
     double green;       /* the falling ones and zeros */
+    double brown;       /* the narrator's jacket: red well above blue */
     double not_grey;    /* anything the studio background cannot be */
+    double x, y;        /* where the not-grey pixels are: their centroid, 0..1 */
+    double light;       /* mean luminance of the not-grey pixels, 0..255 */
 } pixel_counts;
 
 static pixel_counts count_pixels(const test_image *image)
@@ -31,10 +36,20 @@ static pixel_counts count_pixels(const test_image *image)
             c.red += r > 150 && g < 90 && b < 90;
             c.magenta += r > 120 && b > 120 && g < 70;
             c.green += g > 150 && g > r + 50 && g > b + 40;
+            c.brown += r > b + 12 && r >= g && r < 200;
             int spread = (r > g ? r : g) > b ? (r > g ? r : g) : b;
             int low = (r < g ? r : g) < b ? (r < g ? r : g) : b;
-            c.not_grey += spread - low > 16 || l < 70 || l > 180;
+            bool object = spread - low > 16 || l < 70 || l > 180;
+            c.not_grey += object;
+            c.x += object * (x + 0.5) / image->width;
+            c.y += object * (y + 0.5) / image->height;
+            c.light += object * l;
         }
+    if (c.not_grey > 0) {
+        c.x /= c.not_grey;
+        c.y /= c.not_grey;
+        c.light /= c.not_grey;
+    }
     return c;
 }
 
@@ -58,59 +73,109 @@ static pixel_counts render_object(const char *name, double seconds)
 
 #define SHARE(field) (c.field / c.total)
 
+/* Every object the film has, each with the time it is shown at: the
+ * engine fails at bar 2 (by 8 s the smoke has a trail); the narrator jumps
+ * at bar 4.5 (10.8 s). */
+static const struct {
+    const char *name;
+    double seconds;
+} film_objects[] = {
+    {"terrain", 5}, {"grass", 5}, {"bushes", 5}, {"stone", 5}, {"plane", 5}, {"propeller", 5},
+    {"smoke", 8}, {"narrator", 11.5}, {"missing-mesh-cube", 5}, {"memory-marker", 5}, {"flag-pole", 5},
+    {"flag", 5}, {"binary-rain", 5}, {"digit-two", 5}, {"ice", 5}, {"snow", 5},
+};
+#define FILM_OBJECT_COUNT (int)(sizeof film_objects / sizeof film_objects[0])
+
+/* The studio camera frames each object's box: what it shows covers its
+ * share of the picture around the middle. An object drawn somewhere else
+ * than its box is missing from the frame or off to a side. The shares are
+ * about half of what the objects cover, so a missing, shrunk or misplaced
+ * object fails, a change of its look by a few pixels does not. */
+static void check_framed(const char *name, pixel_counts c, double min_share)
+{
+    if (SHARE(not_grey) < min_share || fabs(c.x - 0.5) > 0.3 || fabs(c.y - 0.5) > 0.3)
+        print_error("%s: covers %.4f of the picture (at least %.4f) around %.2f %.2f\n", name, SHARE(not_grey),
+                    min_share, c.x, c.y);
+    assert_true(SHARE(not_grey) >= min_share);
+    assert_true(fabs(c.x - 0.5) <= 0.3 && fabs(c.y - 0.5) <= 0.3);
+}
+
 static void check(const char *name, pixel_counts c)
 {
-    print_message("%-18s white %.3f dark %.3f bluish %.3f red %.3f magenta %.3f green %.3f not-grey %.3f\n", name,
-                  SHARE(white), SHARE(dark), SHARE(bluish), SHARE(red), SHARE(magenta), SHARE(green),
-                  SHARE(not_grey));
+    print_message("%-18s white %.3f dark %.3f bluish %.3f red %.3f magenta %.3f green %.3f not-grey %.3f "
+                  "brown %.3f at %.2f %.2f light %.0f\n",
+                  name, SHARE(white), SHARE(dark), SHARE(bluish), SHARE(red), SHARE(magenta), SHARE(green),
+                  SHARE(not_grey), SHARE(brown), c.x, c.y, c.light);
     if (!strcmp(name, "terrain")) {
-        assert_true(SHARE(white) > 0.08);      /* snowfields */
-        assert_true(SHARE(dark) > 0.03);       /* rock */
+        check_framed(name, c, 0.3);
+        assert_true(SHARE(white) > 0.15);      /* snowfields */
+        assert_true(SHARE(dark) > 0.07);       /* rock */
     } else if (!strcmp(name, "ice")) {
-        assert_true(SHARE(bluish) > 0.10);     /* translucent blue-grey */
+        check_framed(name, c, 0.18);
+        assert_true(SHARE(bluish) > 0.18);     /* translucent blue-grey */
         assert_true(SHARE(red) < 0.001);
     } else if (!strcmp(name, "grass")) {
-        assert_true(SHARE(dark) > 0.002);      /* dark roots */
-        assert_true(SHARE(white) > 0.0005);    /* frozen white tips */
+        check_framed(name, c, 0.005);
+        assert_true(SHARE(dark) > 0.003);      /* dark roots */
+        assert_true(SHARE(white) > 0.0015);    /* frozen white tips */
     } else if (!strcmp(name, "bushes")) {
-        assert_true(SHARE(dark) > 0.002);      /* thin dark bark against the grey */
+        check_framed(name, c, 0.003);
+        assert_true(SHARE(dark) > 0.0025);     /* thin dark bark against the grey */
         assert_true(SHARE(magenta) < 0.001);
     } else if (!strcmp(name, "stone")) {
-        assert_true(SHARE(not_grey) > 0.02);   /* a boulder is there */
+        check_framed(name, c, 0.05);           /* a boulder is there */
+        assert_true(SHARE(dark) > 0.04);
         assert_true(SHARE(bluish) < SHARE(not_grey));
-    } else if (!strcmp(name, "plane") || !strcmp(name, "propeller")) {
-        assert_true(SHARE(white) > 0.002 || !strcmp(name, "propeller"));
-        assert_true(SHARE(red) > 0.0005 || !strcmp(name, "propeller"));
-        assert_true(SHARE(not_grey) > 0.002);
+    } else if (!strcmp(name, "plane")) {
+        check_framed(name, c, 0.015);
+        assert_true(SHARE(white) > 0.01);      /* white paint */
+        assert_true(SHARE(red) > 0.002);       /* the red livery */
+    } else if (!strcmp(name, "propeller")) {
+        /* Two thin dark blades: small in their box, but there and not
+         * black on black nor lost in the grey. */
+        check_framed(name, c, 0.003);
+        assert_true(SHARE(dark) > 0.002);
     } else if (!strcmp(name, "snow")) {
-        assert_true(SHARE(white) > 0.002);     /* white flakes on the grey */
+        check_framed(name, c, 0.012);
+        assert_true(SHARE(white) > 0.012);     /* white flakes on the grey */
         assert_true(SHARE(dark) < 0.001);
     } else if (!strcmp(name, "flag")) {
-        assert_true(SHARE(red) > 0.003);       /* the red and gold banner */
+        check_framed(name, c, 0.006);
+        assert_true(SHARE(red) > 0.0025);      /* the red and gold banner */
     } else if (!strcmp(name, "flag-pole")) {
-        assert_true(SHARE(not_grey) > 0.002);  /* a dark pole */
+        check_framed(name, c, 0.002);          /* a dark pole */
         assert_true(SHARE(red) < 0.0005);
     } else if (!strcmp(name, "binary-rain")) {
         /* Phosphor-green digits: green well above red and blue. */
-        assert_true(SHARE(green) > 0.003);
+        check_framed(name, c, 0.004);
+        assert_true(SHARE(green) > 0.004);
     } else if (!strcmp(name, "memory-marker")) {
-        assert_true(SHARE(dark) > 0.02);       /* a square of black nothing */
-        assert_true(SHARE(green) > 0.0005);    /* fenced by garbage bytes */
+        check_framed(name, c, 0.04);
+        assert_true(SHARE(dark) > 0.04);       /* a square of black nothing */
+        assert_true(SHARE(green) > 0.001);     /* fenced by garbage bytes */
     } else if (!strcmp(name, "smoke")) {
+        check_framed(name, c, 0.0015);
         assert_true(SHARE(dark) > 0.001);      /* a trail of sooty puffs */
         assert_true(SHARE(red) < 0.0005);
     } else if (!strcmp(name, "narrator")) {
-        assert_true(SHARE(dark) > 0.001);      /* a dark figure, falling */
+        /* A figure in a brown jacket, falling, in the middle of its box. */
+        check_framed(name, c, 0.02);
+        assert_true(SHARE(brown) > 0.015);
+        assert_true(SHARE(dark) > 0.012);
     } else if (!strcmp(name, "digit-two")) {
-        assert_true(SHARE(white) > 0.005);     /* a huge bone-white 2 */
+        check_framed(name, c, 0.006);
+        assert_true(SHARE(white) > 0.006);     /* a huge bone-white 2 */
     } else if (!strcmp(name, "missing-mesh-cube")) {
-        assert_true(SHARE(magenta) > 0.03);    /* the garish placeholder */
-        assert_true(SHARE(dark) > 0.03);       /* its black squares */
+        check_framed(name, c, 0.2);
+        assert_true(SHARE(magenta) > 0.1);     /* the garish placeholder */
+        assert_true(SHARE(dark) > 0.1);        /* its black squares */
     } else {
         fail_msg("object '%s' has no check in tests/object_test.c", name);
     }
 }
 
+/* The film lists exactly the objects checked here: one missing from the
+ * film, or a new one without a look of its own, fails. */
 static void every_object_shows_its_own_colours(void **state)
 {
     static test_run list;
@@ -118,14 +183,22 @@ static void every_object_shows_its_own_colours(void **state)
     assert_int_equal(list.status, 0);
     static char names[TEST_OUTPUT_BYTES];
     strcpy(names, list.out);
+    bool seen[FILM_OBJECT_COUNT] = {0};
     int count = 0;
     for (char *name = strtok(names, "\n"); name; name = strtok(0, "\n"), count++) {
-        /* The engine fails at bar 2 (by 8 s the smoke has a trail); the
-         * narrator jumps at bar 4.5 (10.8 s). */
-        double seconds = !strcmp(name, "smoke") ? 8 : !strcmp(name, "narrator") ? 11.5 : 5;
-        check(name, render_object(name, seconds));
+        int known = -1;
+        for (int i = 0; i < FILM_OBJECT_COUNT; i++)
+            if (!strcmp(film_objects[i].name, name))
+                known = i;
+        if (known < 0)
+            fail_msg("object '%s' has no check in tests/object_test.c", name);
+        seen[known] = true;
+        check(name, render_object(name, film_objects[known].seconds));
     }
-    assert_true(count >= 8);
+    for (int i = 0; i < FILM_OBJECT_COUNT; i++)
+        if (!seen[i])
+            fail_msg("the film no longer lists its object '%s'", film_objects[i].name);
+    assert_int_equal(count, FILM_OBJECT_COUNT);
 }
 
 int main(void)
