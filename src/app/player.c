@@ -246,12 +246,15 @@ static bool player_frame(const sys_input *input, void *user)
     return true;
 }
 
+/* The release leaves the GPU's resources to the process's exit; the dev
+ * build frees them, so leak checkers see a clean end. */
 static void player_cleanup(void *user)
 {
-    player *p = &the_player;
     sys_audio_stop();
-    if (p->precalc_slices > 0)
-        frame_free(&p->gpu);
+#if MM_DEV
+    if (the_player.precalc_slices > 0)
+        frame_free(&the_player.gpu);
+#endif
 }
 
 int player_run(const player_desc *desc)

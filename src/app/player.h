@@ -3,7 +3,9 @@
  * Shared by both builds: the release calls it with the defaults (fullscreen
  * at the desktop resolution, from the start); the dev build passes its
  * command-line choices and gets the developer keys (space pauses, arrows
- * seek, Home restarts).
+ * seek, Home restarts). The platform runs it (sys_run): one call per
+ * display frame does a slice of precalc with the progress bar, or draws
+ * the film at the audio clock's time.
  */
 #ifndef MM_APP_PLAYER_H
 #define MM_APP_PLAYER_H

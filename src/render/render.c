@@ -22,12 +22,20 @@ typedef struct render_sky_uniforms {
     GLint ray_forward, ray_right, ray_up, sun_direction, zenith, horizon;
 } render_sky_uniforms;
 
+/* What the points and the glyphs share, first in both: the camera, the
+ * fog and the colour. */
+typedef struct render_fog_uniforms {
+    GLint view_projection, camera, horizon, fog_density, color;
+} render_fog_uniforms;
+
 typedef struct render_points_uniforms {
-    GLint view_projection, camera, horizon, fog_density, color, pixels_per_metre_at_1m;
+    render_fog_uniforms fog;
+    GLint pixels_per_metre_at_1m;
 } render_points_uniforms;
 
 typedef struct render_glyph_uniforms {
-    GLint view_projection, camera, horizon, fog_density, color, atlas;
+    render_fog_uniforms fog;
+    GLint atlas;
 } render_glyph_uniforms;
 
 typedef struct render_overlay_uniforms {
@@ -331,6 +339,16 @@ void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material 
     }
 }
 
+static void render_fog(const render_fog_uniforms *u, const mat4 *view_projection, const float rgba[4])
+{
+    const render_frame *f = &render.frame;
+    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, view_projection->m);
+    glUniform3fv(u->camera, 1, &f->eye.x);
+    glUniform3fv(u->horizon, 1, &f->horizon.x);
+    glUniform1f(u->fog_density, f->fog_density);
+    glUniform4fv(u->color, 1, rgba);
+}
+
 void render_points(const void *points, int stride, int count, const float rgba[4])
 {
     if (render.pass != RENDER_PASS_COLOR || count <= 0)
@@ -340,11 +358,7 @@ void render_points(const void *points, int stride, int count, const float rgba[4
     const render_frame *f = &render.frame;
     const render_points_uniforms *u = &render.points;
     glUseProgram(render.points_program);
-    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, render.view_projection.m);
-    glUniform3fv(u->camera, 1, &f->eye.x);
-    glUniform3fv(u->horizon, 1, &f->horizon.x);
-    glUniform1f(u->fog_density, f->fog_density);
-    glUniform4fv(u->color, 1, rgba);
+    render_fog(&u->fog, &render.view_projection, rgba);
     /* A point of w metres at 1 m covers w * this many pixels. */
     float pixels_per_metre = (float)f->viewport.height / (2.0f * tanf(f->fov_y * 0.5f));
     glUniform1f(u->pixels_per_metre_at_1m, pixels_per_metre);
@@ -381,7 +395,6 @@ static float *glyph_quad(float *v, vec3 centre, vec3 right, vec3 up, float pixel
 
 static void render_glyph_buffer(const float *vertices, int glyph_count, const float rgba[4])
 {
-    const render_frame *f = &render.frame;
     glBindVertexArray(render.glyph_vertex_array);
     glBindBuffer(GL_ARRAY_BUFFER, render.glyph_buffer);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(glyph_count * RENDER_FLOATS_PER_GLYPH * sizeof(float)), vertices,
@@ -389,11 +402,8 @@ static void render_glyph_buffer(const float *vertices, int glyph_count, const fl
     glDisable(GL_CULL_FACE);
     const render_glyph_uniforms *u = &render.glyph;
     glUseProgram(render.glyph_program);
-    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, render_view_projection().m);
-    glUniform3fv(u->camera, 1, &f->eye.x);
-    glUniform3fv(u->horizon, 1, &f->horizon.x);
-    glUniform1f(u->fog_density, f->fog_density);
-    glUniform4fv(u->color, 1, rgba);
+    mat4 view_projection = render_view_projection();
+    render_fog(&u->fog, &view_projection, rgba);
     glUniform1i(u->atlas, 3);
     glActiveTexture(GL_TEXTURE3);
     glBindTexture(GL_TEXTURE_2D, render.text.atlas);

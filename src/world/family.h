@@ -53,7 +53,12 @@ static inline float world_step_seconds(const film_world *world)
 }
 
 /* Draws object's mesh at the model's placement. */
-void world_draw_mesh(const model *m, const model_frame *frame, int object, const render_material *material);
+static inline void world_draw_mesh(const model *m, const model_frame *frame, int object,
+                                   const render_material *material)
+{
+    mat4 placement = model_matrix(m);
+    render_mesh(&frame->gpu->meshes[object], &placement, material);
+}
 
 /* The yaw that turns a label at `at` to face the camera, like an editor's
  * gizmo. */
