@@ -102,7 +102,8 @@ int64_t player_end_us(void)
 
 #if MM_DEV
 /* The T overlay: film time, beat and the last frame's time. */
-static void player_draw_overlay(const film_world *world, int64_t film_us, double frame_ms, int width, int height)
+static void player_draw_overlay(const film_world *world, int64_t film_us, double frame_ms, int width,
+                                int height)
 {
     char line[128];
     int n = snprintf(line, sizeof line, "%.2f S  BAR %d  ", (double)film_us * 1e-6,

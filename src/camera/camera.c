@@ -83,8 +83,8 @@ camera_pose camera_pose_at(float seconds)
     float u = span > 0 ? (seconds - t0) / span : 0;
     u = u < 0 ? 0 : u > 1 ? 1 : u;
     const story_camera_key *a = &story_camera_keys[k], *b = &story_camera_keys[k + 1];
-    pose.eye = hermite(key_point(a->eye, follow), key_tangent(k, first, last, 0, follow), key_point(b->eye, follow),
-                       key_tangent(k + 1, first, last, 0, follow), u, span);
+    pose.eye = hermite(key_point(a->eye, follow), key_tangent(k, first, last, 0, follow),
+                       key_point(b->eye, follow), key_tangent(k + 1, first, last, 0, follow), u, span);
     pose.target = hermite(key_point(a->target, follow), key_tangent(k, first, last, 1, follow),
                           key_point(b->target, follow), key_tangent(k + 1, first, last, 1, follow), u, span);
     pose = camera_in_world(pose, seconds, follow);

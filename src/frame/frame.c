@@ -91,7 +91,8 @@ static void draw_caption(int beat, float t, gfx_viewport view)
     float y = view.height * (1.0f - CAPTION_BOTTOM_MARGIN) - height;
     /* The shadow falls one font pixel down-right. */
     const float shadow[4] = {0.02f, 0.03f, 0.06f, alpha * 0.8f}, ink[4] = {1, 1, 1, alpha};
-    render_screen_text_shadowed(line, view.width * 0.5f, y, scale, FONT_ALIGN_CENTER_X, ink, shadow, scale, view);
+    render_screen_text_shadowed(line, view.width * 0.5f, y, scale, FONT_ALIGN_CENTER_X, ink, shadow, scale,
+                                view);
 }
 
 /* Shadow pass and colour pass over the objects, as the frame describes. */

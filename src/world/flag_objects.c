@@ -94,7 +94,15 @@ static void flag_pole_reset(model *m, void *context)
 static const model_class flag_class = {"flag", flag_reset_model, flag_step_model, flag_draw, 0};
 static const model_class flag_pole_class = {"flag-pole", flag_pole_reset, 0, flag_pole_draw, 0};
 
-const world_object_desc world_flag_pole_object = {.kind = &flag_pole_class, .build = build_flag_pole, .bounds = {{-0.2f, -FLAG_POLE_HEIGHT_M - 0.4f, -0.2f}, {0.2f, 0.2f, 0.2f}}};
+const world_object_desc world_flag_pole_object = {
+    .kind = &flag_pole_class,
+    .build = build_flag_pole,
+    .bounds = {{-0.2f, -FLAG_POLE_HEIGHT_M - 0.4f, -0.2f}, {0.2f, 0.2f, 0.2f}},
+};
 /* The cloth reaches 1.5 m out and can swing round the pole. */
-const world_object_desc world_flag_object = {.kind = &flag_class, .build = build_flag, .bounds = {{-1.8f, -1.8f, -1.8f}, {1.8f, 0.3f, 1.8f}},
-                                             .update = flag_update};
+const world_object_desc world_flag_object = {
+    .kind = &flag_class,
+    .build = build_flag,
+    .bounds = {{-1.8f, -1.8f, -1.8f}, {1.8f, 0.3f, 1.8f}},
+    .update = flag_update,
+};

@@ -125,10 +125,18 @@ static void smoke_draw(const model *m, const scene_view *view, const model_frame
 
 static const model_class smoke_class = {"smoke", smoke_reset_model, smoke_step_model, smoke_draw, 0};
 
-const world_object_desc world_plane_object = {.kind = &plane_class, .build = build_plane, .bounds = {{-5, -2, -4}, {5, 2, 4}}};
+const world_object_desc world_plane_object = {
+    .kind = &plane_class,
+    .build = build_plane,
+    .bounds = {{-5, -2, -4}, {5, 2, 4}},
+};
 /* A box round the engine the trail of the last seconds stays in (the plane
  * flies 11 m/s); older puffs outside it are thin by then. */
-const world_object_desc world_smoke_object = {.kind = &smoke_class, .build = 0, .bounds = {{-40, -10, -40}, {40, 20, 40}}};
-const world_object_desc world_narrator_object = {.kind = &narrator_class, .build = 0, .bounds = {{-1, -1, -1}, {1, 1, 1}}};
+const world_object_desc world_smoke_object = {.kind = &smoke_class, .bounds = {{-40, -10, -40}, {40, 20, 40}}};
+const world_object_desc world_narrator_object = {.kind = &narrator_class, .bounds = {{-1, -1, -1}, {1, 1, 1}}};
 /* The propeller disc at the nose, in the airframe's space. */
-const world_object_desc world_propeller_object = {.kind = &propeller_class, .build = build_propeller, .bounds = {{-1.3f, -1.4f, 1.9f}, {1.3f, 1.2f, 2.8f}}};
+const world_object_desc world_propeller_object = {
+    .kind = &propeller_class,
+    .build = build_propeller,
+    .bounds = {{-1.3f, -1.4f, 1.9f}, {1.3f, 1.2f, 2.8f}},
+};

@@ -170,21 +170,39 @@ static void stone_draw(const model *m, const scene_view *view, const model_frame
 static const model_class stone_class = {"stone", stone_reset, 0, stone_draw, 0};
 
 const world_object_desc world_terrain_object = {
-    .kind = &terrain_class, .build = build_terrain, .bounds = {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
+    .kind = &terrain_class,
+    .build = build_terrain,
+    .bounds = {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
     /* The valley in the middle and the mountains around it. */
-    WORLD_SHOWCASE({{-350, -20, -350}, {350, 120, 350}})};
+    WORLD_SHOWCASE({{-350, -20, -350}, {350, 120, 350}})
+};
 const world_object_desc world_ice_object = {
-    .kind = &ice_class, .build = build_ice, .bounds = {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
+    .kind = &ice_class,
+    .build = build_ice,
+    .bounds = {{-LAND_HALF_M, 0, -LAND_HALF_M}, {LAND_HALF_M, 400, LAND_HALF_M}},
     /* The pond by the clearing. */
-    WORLD_SHOWCASE({{3, -2, -36}, {69, 2, 24}})};
+    WORLD_SHOWCASE({{3, -2, -36}, {69, 2, 24}})
+};
 const world_object_desc world_grass_object = {
-    .kind = &grass_class, .build = build_grass, .bounds = {{STAGE_CLEARING_X - GRASS_RADIUS_M, 0, STAGE_CLEARING_Z - GRASS_RADIUS_M},
-     {STAGE_CLEARING_X + GRASS_RADIUS_M, 60, STAGE_CLEARING_Z + GRASS_RADIUS_M}},
+    .kind = &grass_class,
+    .build = build_grass,
+    .bounds = {{STAGE_CLEARING_X - GRASS_RADIUS_M, 0, STAGE_CLEARING_Z - GRASS_RADIUS_M},
+               {STAGE_CLEARING_X + GRASS_RADIUS_M, 60, STAGE_CLEARING_Z + GRASS_RADIUS_M}},
     /* A few tufts at the middle of the field. */
-    WORLD_SHOWCASE({{STAGE_CLEARING_X - 2.5f, -0.2f, STAGE_CLEARING_Z - 2.5f}, {STAGE_CLEARING_X + 2.5f, 0.6f, STAGE_CLEARING_Z + 2.5f}})};
+    WORLD_SHOWCASE({{STAGE_CLEARING_X - 2.5f, -0.2f, STAGE_CLEARING_Z - 2.5f},
+                    {STAGE_CLEARING_X + 2.5f, 0.6f, STAGE_CLEARING_Z + 2.5f}})
+};
 const world_object_desc world_bushes_object = {
-    .kind = &bushes_class, .build = build_bushes, .bounds = {{STAGE_CLEARING_X - BUSH_RING_RADIUS_M * 1.4f, 0, STAGE_CLEARING_Z - BUSH_RING_RADIUS_M * 1.4f},
-     {STAGE_CLEARING_X + BUSH_RING_RADIUS_M * 1.4f, 60, STAGE_CLEARING_Z + BUSH_RING_RADIUS_M * 1.4f}},
+    .kind = &bushes_class,
+    .build = build_bushes,
+    .bounds = {{STAGE_CLEARING_X - BUSH_RING_RADIUS_M * 1.4f, 0, STAGE_CLEARING_Z - BUSH_RING_RADIUS_M * 1.4f},
+               {STAGE_CLEARING_X + BUSH_RING_RADIUS_M * 1.4f, 60, STAGE_CLEARING_Z + BUSH_RING_RADIUS_M * 1.4f}},
     /* The first bush of the ring. */
-    WORLD_SHOWCASE({{STAGE_CLEARING_X + 0.4f, -0.2f, STAGE_CLEARING_Z + 3.0f}, {STAGE_CLEARING_X + 3.4f, 2.2f, STAGE_CLEARING_Z + 5.8f}})};
-const world_object_desc world_stone_object = {.kind = &stone_class, .build = build_stone, .bounds = {{-1.4f, -1.4f, -1.4f}, {1.4f, 1.4f, 1.4f}}};
+    WORLD_SHOWCASE({{STAGE_CLEARING_X + 0.4f, -0.2f, STAGE_CLEARING_Z + 3.0f},
+                    {STAGE_CLEARING_X + 3.4f, 2.2f, STAGE_CLEARING_Z + 5.8f}})
+};
+const world_object_desc world_stone_object = {
+    .kind = &stone_class,
+    .build = build_stone,
+    .bounds = {{-1.4f, -1.4f, -1.4f}, {1.4f, 1.4f, 1.4f}},
+};

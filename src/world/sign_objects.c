@@ -151,9 +151,18 @@ static void cube_draw(const model *m, const scene_view *view, const model_frame 
 static const model_class cube_class = {"missing-mesh-cube", cube_reset, 0, cube_draw, 0};
 
 const world_object_desc world_cube_object = {
-    .kind = &cube_class, .build = build_cube, .bounds = {{-CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M}, {CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M}}};
+    .kind = &cube_class,
+    .build = build_cube,
+    .bounds = {{-CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M, -CUBE_HALF_SIZE_M},
+               {CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M, CUBE_HALF_SIZE_M}},
+};
 const world_object_desc world_memory_marker_object = {
-    .kind = &memory_marker_class, .build = build_memory_marker, .bounds = {{-MEMORY_HALF_M - 1, 0, -MEMORY_HALF_M - 1}, {MEMORY_HALF_M + 1, 2.8f, MEMORY_HALF_M + 1}}};
+    .kind = &memory_marker_class,
+    .build = build_memory_marker,
+    .bounds = {{-MEMORY_HALF_M - 1, 0, -MEMORY_HALF_M - 1}, {MEMORY_HALF_M + 1, 2.8f, MEMORY_HALF_M + 1}},
+};
 const world_object_desc world_digit_two_object = {
-    .kind = &digit_two_class, .build = 0, .bounds = {{-DIGIT_TWO_HEIGHT_M / 2, -DIGIT_TWO_HEIGHT_M / 2, -DIGIT_TWO_HEIGHT_M / 2},
-     {DIGIT_TWO_HEIGHT_M / 2, DIGIT_TWO_HEIGHT_M / 2, DIGIT_TWO_HEIGHT_M / 2}}};
+    .kind = &digit_two_class,
+    .bounds = {{-DIGIT_TWO_HEIGHT_M / 2, -DIGIT_TWO_HEIGHT_M / 2, -DIGIT_TWO_HEIGHT_M / 2},
+               {DIGIT_TWO_HEIGHT_M / 2, DIGIT_TWO_HEIGHT_M / 2, DIGIT_TWO_HEIGHT_M / 2}},
+};

@@ -88,8 +88,11 @@ static void rain_draw(const model *m, const scene_view *view, const model_frame 
 static const model_class rain_class = {"binary-rain", rain_reset, rain_step, rain_draw, 0};
 
 const world_object_desc world_snow_object = {
-    .kind = &snow_class, .build = 0, .bounds = {{-SNOW_BOUNDS_HALF_M, -SNOW_BOUNDS_HALF_M, -SNOW_BOUNDS_HALF_M}, {SNOW_BOUNDS_HALF_M, SNOW_BOUNDS_HALF_M, SNOW_BOUNDS_HALF_M}}};
-const world_object_desc world_binary_rain_object = {.kind = &rain_class, .build = 0, .bounds = {{-8, -16, -8}, {8, 16, 8}}};
+    .kind = &snow_class,
+    .bounds = {{-SNOW_BOUNDS_HALF_M, -SNOW_BOUNDS_HALF_M, -SNOW_BOUNDS_HALF_M},
+               {SNOW_BOUNDS_HALF_M, SNOW_BOUNDS_HALF_M, SNOW_BOUNDS_HALF_M}},
+};
+const world_object_desc world_binary_rain_object = {.kind = &rain_class, .bounds = {{-8, -16, -8}, {8, 16, 8}}};
 
 /* ------------------------------------------------------------ the blizzard */
 
