@@ -45,14 +45,21 @@ REL_LDFLAGS := -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
 	-Wl,-Map,$(BUILD)/rel/missing-mesh.map
 REL_LIBS   := -lSDL2 -lm
-# The release's own entry point (main_release.c) and its symbol versions
-# (release_abi.h) keep it runnable on glibc 2.17 and later.
-REL_CFLAGS  += -include src/main/release_abi.h
-REL_LDFLAGS += -nostartfiles
+# The release's own entry point (sys/sdl/sys_sdl_start.c, pulled out of the
+# library by -u) and its symbol versions (sys/sdl/release_abi.h) keep it
+# runnable on glibc 2.17 and later.
+REL_CFLAGS  += -include src/sys/sdl/release_abi.h
+REL_LDFLAGS += -nostartfiles -Wl,-u,_start
 
 # ---------------------------------------------------------------- sources
+# The platform backend: src/sys/$(PLATFORM)/ implements sys/sys.h (sdl on
+# Linux; win32 and web join later). The dev build's headless GL and its OS
+# services (sys/dev.h) are in src/sys/headless/ and src/sys/posix/.
+PLATFORM ?= sdl
+SYS_DIRS  := $(PLATFORM) headless posix
 ALL_SRC   := $(shell find src -name '*.c' | sort)
-LIB_SRC   := $(filter-out %_test.c src/main/%,$(ALL_SRC))
+LIB_SRC   := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
+	$(foreach d,$(SYS_DIRS),$(filter-out %_test.c,$(wildcard src/sys/$(d)/*.c)))
 UNIT_TESTS := $(filter %_test.c,$(ALL_SRC)) $(wildcard tests/*_test.c)
 TOOL_NAMES := $(notdir $(wildcard tools/*))
 TOOL_DIRS  := $(patsubst %/main.c,%,$(wildcard tools/*/main.c))
@@ -112,10 +119,13 @@ $(BUILD)/gen/font_data.h: $(BUILD)/tools/font2c $(FONT_SRC) assets/font/charset.
 	$(BUILD)/tools/font2c -o $@ --charset assets/font/charset.txt $(FONT_SRC) $(if $(TEXT_SRC),--check $(TEXT_SRC))
 
 # ---------------------------------------------------------------- tools (host programs)
+# tools/common/ is what the converters share (a line reader, FILE:LINE
+# errors); every tool links it.
+TOOL_COMMON := $(filter-out %_test.c,$(wildcard tools/common/*.c))
 define TOOL_RULE
-$(BUILD)/tools/$(1): $(filter-out %_test.c,$(wildcard tools/$(1)/*.c)) $(wildcard tools/$(1)/*.h)
+$(BUILD)/tools/$(1): $(filter-out %_test.c,$(wildcard tools/$(1)/*.c)) $(wildcard tools/$(1)/*.h) $(TOOL_COMMON) $(wildcard tools/common/*.h)
 	@mkdir -p $$(dir $$@)
-	$$(CC) $$(STD) $$(WARN) -O2 -g -Itools/$(1) -Isrc -o $$@ $$(filter %.c,$$^) -lm
+	$$(CC) $$(STD) $$(WARN) -O2 -g -Itools/$(1) -Itools/common -Isrc -o $$@ $$(filter %.c,$$^) -lm
 endef
 $(foreach t,$(notdir $(TOOL_DIRS)),$(eval $(call TOOL_RULE,$(t))))
 
@@ -166,10 +176,10 @@ $(BUILD)/tests/tests/%: tests/%.c tests/test_util.h $(BUILD)/dev/libmm.a
 	$(CC) $(DEV_CFLAGS) -Itests -o $@ $< $(BUILD)/dev/libmm.a -lcmocka $(DEV_LIBS)
 
 # A tool's test links with the tool's files except main.c.
-$(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a
+$(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a $(TOOL_COMMON)
 	@mkdir -p $(dir $@)
-	$(CC) $(DEV_CFLAGS) -I$(dir $<) -o $@ $< \
-		$(filter-out %_test.c %/main.c,$(wildcard $(dir $<)*.c)) \
+	$(CC) $(DEV_CFLAGS) -I$(dir $<) -Itools/common -o $@ $< \
+		$(sort $(filter-out %_test.c %/main.c,$(wildcard $(dir $<)*.c)) $(TOOL_COMMON)) \
 		$(BUILD)/dev/libmm.a -lcmocka $(DEV_LIBS)
 
 # The quit test and benchmark drive the release's window as a user would

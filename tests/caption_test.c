@@ -15,7 +15,7 @@
 #include "story/narration.h"
 #include "story/story.h"
 #include "text/font.h"
-#include "text/text.h"
+#include "render/text.h"
 
 #define WIDTH 640
 #define HEIGHT 360

@@ -9,8 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "film/film.h"
-#include "film/player.h"
+#include "frame/frame.h"
+#include "app/player.h"
+#include "render/render.h"
 #include "dev/still.h"
 #include "story/story.h"
 
@@ -28,8 +29,7 @@ static int plan_tiles(sheet_tile *tiles)
 {
     int count = 0;
     for (int beat = 0; beat < BEAT_COUNT; beat++) {
-        float start = story_beat_start_seconds(beat);
-        float end = beat + 1 < BEAT_COUNT ? story_beat_start_seconds(beat + 1) : story_end_seconds;
+        float start = story_beat_start_seconds(beat), end = story_beat_end_seconds(beat);
         int parts = (int)ceilf((end - start) / CONTACT_SHEET_SECONDS_PER_TILE);
         parts = parts < 1 ? 1 : parts;
         for (int part = 0; part < parts && count < CONTACT_SHEET_MAX_TILES; part++)
@@ -38,9 +38,9 @@ static int plan_tiles(sheet_tile *tiles)
     return count;
 }
 
-/* Into the bound tile target, from its top edge down, on the sheet's
- * background: the band that goes above the tile's picture. */
-static void draw_label(const film_gpu *gpu, const sheet_tile *tile)
+/* Into the tile target, from its top edge down, on the sheet's background:
+ * the band that goes above the tile's picture, so no label covers it. */
+static void draw_label(const sheet_tile *tile)
 {
     char label[64];
     int n = snprintf(label, sizeof label, "%.1f S  ", tile->seconds);
@@ -49,15 +49,10 @@ static void draw_label(const film_gpu *gpu, const sheet_tile *tile)
     label[n] = 0;
     const float shadow[4] = {0, 0, 0, 0.85f}, ink[4] = {1, 1, 0.75f, 1};
     const float scale = 2, x = 8, y = 3;
-    glViewport(0, 0, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(CONTACT_SHEET_BACKGROUND / 255.0f, CONTACT_SHEET_BACKGROUND / 255.0f,
-                 CONTACT_SHEET_BACKGROUND / 255.0f, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    text_draw(&gpu->text, label, x + 1, y + 1, scale, FONT_ALIGN_LEFT, shadow, CONTACT_SHEET_TILE_WIDTH,
-              CONTACT_SHEET_TILE_HEIGHT);
-    text_draw(&gpu->text, label, x, y, scale, FONT_ALIGN_LEFT, ink, CONTACT_SHEET_TILE_WIDTH,
-              CONTACT_SHEET_TILE_HEIGHT);
+    const gfx_viewport tile_view = {0, 0, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT};
+    const float background = CONTACT_SHEET_BACKGROUND / 255.0f;
+    render_fill(tile_view, background, background, background);
+    render_screen_text_shadowed(label, x, y, scale, FONT_ALIGN_LEFT, ink, shadow, 1, tile_view);
 }
 
 /* The first `rows` rows of a tile-sized image onto the sheet at (x0, y0). */
@@ -76,42 +71,30 @@ int contact_sheet_render(const char *png_path)
     int width = CONTACT_SHEET_COLUMNS * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
     const int cell_height = CONTACT_SHEET_LABEL_HEIGHT + CONTACT_SHEET_TILE_HEIGHT;
     int height = rows * (cell_height + CONTACT_SHEET_MARGIN) + CONTACT_SHEET_MARGIN;
-    static film_gpu gpu;
-    static film_world world;
-    gfx_target target;
+    static still_session session;
     uint8_t *sheet = malloc((size_t)width * height * 4);
-    uint8_t *tile_pixels = malloc((size_t)CONTACT_SHEET_TILE_WIDTH * CONTACT_SHEET_TILE_HEIGHT * 4);
     int status = 1;
-    if (!still_open_film(&gpu)) {
-    } else if (!sheet || !tile_pixels || !gfx_target_create(&target, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT)) {
+    if (!still_open(&session, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT)) {
+    } else if (!sheet) {
         player_say("cannot prepare the contact sheet's renderer");
     } else {
         memset(sheet, CONTACT_SHEET_BACKGROUND, (size_t)width * height * 4);
         for (size_t i = 3; i < (size_t)width * height * 4; i += 4)
             sheet[i] = 255;
         for (int i = 0; i < count; i++) {
-            int64_t t_us = llround(tiles[i].seconds * 1e6);
-            film_world_advance(&world, t_us);
-            film_draw(&gpu, &world, t_us, CONTACT_SHEET_TILE_WIDTH, CONTACT_SHEET_TILE_HEIGHT);
-            int column = i % CONTACT_SHEET_COLUMNS, row = i / CONTACT_SHEET_COLUMNS;
-            int x0 = CONTACT_SHEET_MARGIN + column * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
-            int y0 = CONTACT_SHEET_MARGIN + row * (cell_height + CONTACT_SHEET_MARGIN);
+            still_draw(&session, llround(tiles[i].seconds * 1e6), -1);
+            int x0 = CONTACT_SHEET_MARGIN + (i % CONTACT_SHEET_COLUMNS) * (CONTACT_SHEET_TILE_WIDTH + CONTACT_SHEET_MARGIN);
+            int y0 = CONTACT_SHEET_MARGIN + (i / CONTACT_SHEET_COLUMNS) * (cell_height + CONTACT_SHEET_MARGIN);
             /* The picture, then the label rendered alone for the band. */
-            gfx_target_read(&target, tile_pixels);
-            copy_rows(sheet, width, x0, y0 + CONTACT_SHEET_LABEL_HEIGHT, tile_pixels,
+            copy_rows(sheet, width, x0, y0 + CONTACT_SHEET_LABEL_HEIGHT, still_read(&session),
                       CONTACT_SHEET_TILE_HEIGHT);
-            glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-            draw_label(&gpu, &tiles[i]);
-            gfx_target_read(&target, tile_pixels);
-            copy_rows(sheet, width, x0, y0, tile_pixels, CONTACT_SHEET_LABEL_HEIGHT);
-            glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+            draw_label(&tiles[i]);
+            copy_rows(sheet, width, x0, y0, still_read(&session), CONTACT_SHEET_LABEL_HEIGHT);
         }
-        gfx_target_free(&target);
         status = still_write_png(png_path, width, height, sheet);
     }
     free(sheet);
-    free(tile_pixels);
-    still_close_film(&gpu);
+    still_close(&session);
     return status;
 }
 #endif

@@ -14,7 +14,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "film/camera.h"
+#include "camera/camera.h"
 #include "song2c.h"
 #include "story/story.h"
 

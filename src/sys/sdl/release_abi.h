@@ -7,8 +7,8 @@
  * intro start on distributions from before 2018. A function that is not
  * called costs nothing: .symver only renames references that exist.
  * The other half of the floor is the release's own entry point
- * (main_release.c), which replaces __libc_start_main@GLIBC_2.34.
- * tests/glibc_test.c checks the unpacked program's imports.
+ * (sys_sdl_start.c), which replaces __libc_start_main@GLIBC_2.34.
+ * tests/abi_test.c checks the unpacked program's imports.
  */
 #ifndef MM_RELEASE_ABI_H
 #define MM_RELEASE_ABI_H

@@ -1,0 +1,36 @@
+/* sys_sdl_start.c — the Linux release's entry point, in place of the C
+ * runtime's start-up.
+ *
+ * glibc's __libc_start_main carries a 2.34 symbol version, which would keep
+ * the intro off every distribution older than 2021; the dynamic loader has
+ * already initialised libc (environment, stdio) before _start runs, so the
+ * intro needs none of it. The process ends with _exit: the desktop needs
+ * nothing back (borderless fullscreen changes no mode, grabs nothing and
+ * leaves the gamma alone), so teardown is left to the OS. The dev build
+ * keeps the C runtime's start-up (its main is main_dev.c). */
+#include "config.h"
+
+#if !MM_DEV
+#include <unistd.h>
+
+#if !defined(__x86_64__)
+#error "the release entry point is written for x86-64 Linux"
+#endif
+
+int main(void);
+
+__attribute__((used, noreturn)) static void sys_release_start(void)
+{
+    _exit(main());
+}
+
+/* The kernel enters with the stack 16-byte aligned; the call keeps the
+ * alignment the ABI promises sys_release_start. */
+__asm__(".text\n"
+        ".globl _start\n"
+        "_start:\n"
+        "    xor %ebp, %ebp\n"
+        "    and $-16, %rsp\n"
+        "    call sys_release_start\n"
+        "    hlt\n");
+#endif
