@@ -1,7 +1,8 @@
 # Missing Mesh — one Makefile for both builds.
 #
 #   make            dev build (build/missing-mesh-dev) and packed release (build/missing-mesh)
-#   make release    packed release only, with the size report; fails above 65,536 bytes
+#   make release    packed release only, with the size report; fails above the
+#                   Linux number in size_budget.txt
 #   make test       every unit and integration test; ends with "N passed, N failed"
 #   make bench      benchmarks (generators, textures, rendering)
 #   make play       the same as tools/play.sh: install what is missing, build, play
@@ -21,7 +22,10 @@
 
 CC      ?= cc
 BUILD   := build
-SIZE_LIMIT := 65536
+# The size ledger: the most bytes each release may take (one file, read by
+# this gate and by the tests).
+SIZE_BUDGET := size_budget.txt
+SIZE_LIMIT := $(shell awk '$$1 == "linux" { print $$2 }' $(SIZE_BUDGET))
 
 PKGS      := sdl2 egl
 PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
@@ -34,12 +38,19 @@ INCLUDE := -Isrc -I$(BUILD)/gen
 DEV_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(STB_CFLAGS) -O2 -g -DMM_DEV=1 -MMD -MP
 DEV_LIBS   := -lSDL2 -lEGL -lstb -lm
 
-# Release: every flag here removes bytes the intro does not need.
-REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) -Os -DMM_DEV=0 -MMD -MP \
+# Release: every flag here removes bytes the intro does not need, measured
+# after packing (issue 12). REL_OPT is used to compile and to link:
+# link-time optimisation in one partition sees the whole program (inlining
+# and dropping across modules, -2,800 bytes); instructions left in source
+# order repeat better than scheduled ones (-fno-schedule-insns2, -1,600);
+# compare chains beat jump tables (-40). -g1 only adds line tables, which
+# strip removes: the size report reads them to find each function's module.
+REL_OPT := -Os -flto=auto -flto-partition=one -fno-schedule-insns2 -fno-jump-tables -g1
+REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD -MP \
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
 	-fno-pie -fvisibility=hidden -fmerge-all-constants -fno-plt -fno-math-errno
-REL_LDFLAGS := -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
+REL_LDFLAGS := $(REL_OPT) -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
 	-Wl,-Map,$(BUILD)/rel/missing-mesh.map
 REL_LIBS   := -lSDL2 -lm
@@ -141,7 +152,8 @@ $(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel
 		-R .gnu.hash.unused -R .eh_frame -R .eh_frame_hdr -o $@ $@.full
 
 # The packed release: a POSIX sh stub followed by the LZMA stream.
-$(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pack/pack.sh tools/pack/size_report.sh
+$(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pack/pack.sh tools/pack/size_report.sh \
+		$(SIZE_BUDGET)
 	sh tools/pack/pack.sh $< $@
 	sh tools/pack/size_report.sh $@ $< $(BUILD)/rel/missing-mesh.map $(SIZE_LIMIT)
 

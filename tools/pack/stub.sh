@@ -11,7 +11,7 @@ command -v lzcat >/dev/null || u="xz -dc"
 for d in "${XDG_RUNTIME_DIR:-/-}" "${TMPDIR:-/-}" /tmp /var/tmp /dev/shm "${HOME:-/-}" .; do
 f=$(mktemp "$d/missing-mesh.XXXXXX" 2>/dev/null) || continue
 trap 'rm -f "$f"' 0
-if tail -n +@SKIP@ "$0" | $u >"$f" && chmod 700 "$f"; then
+if tail -n +@SKIP@ "$0" | $u @XZ_FORMAT@ >"$f" && chmod 700 "$f"; then
 MM_PROBE=1 "$f" 2>/dev/null
 if [ $? != 126 ]; then
 # Run in the background so a SIGTERM or SIGINT sent to this script reaches
