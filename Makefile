@@ -155,7 +155,7 @@ $(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel
 $(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pack/pack.sh tools/pack/size_report.sh \
 		$(SIZE_BUDGET)
 	sh tools/pack/pack.sh $< $@
-	sh tools/pack/size_report.sh $@ $< $(BUILD)/rel/missing-mesh.map $(SIZE_LIMIT)
+	sh tools/pack/size_report.sh $@ $< $<.full $(SIZE_LIMIT) $(REL_OBJ)
 
 release: $(BUILD)/missing-mesh
 
