@@ -50,9 +50,12 @@ REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
 	-fno-pie -fvisibility=hidden -fmerge-all-constants -fno-plt -fno-math-errno
-REL_LDFLAGS := $(REL_OPT) -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
-	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
-	-Wl,-Map,$(BUILD)/rel/missing-mesh.map
+REL_LINK := $(REL_OPT) -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
+	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1
+REL_LDFLAGS := $(REL_LINK) -Wl,-Map,$(BUILD)/rel/missing-mesh.map
+# The dev program built with the release's compiler and linker flags: its
+# stills and WAV must equal the plain dev build's (tests/release_flags_test).
+RELDEV_CFLAGS := $(filter-out -DMM_DEV=0,$(REL_CFLAGS)) $(STB_CFLAGS) -DMM_DEV=1
 REL_LIBS   := -lSDL2 -lm
 
 # ---------------------------------------------------------------- sources
@@ -91,6 +94,7 @@ endif
 
 DEV_OBJ := $(patsubst %.c,$(BUILD)/dev/%.o,$(LIB_SRC))
 REL_OBJ := $(patsubst %.c,$(BUILD)/rel/%.o,$(LIB_SRC))
+RELDEV_OBJ := $(patsubst %.c,$(BUILD)/reldev/%.o,$(LIB_SRC) src/main/main_dev.c)
 
 .PHONY: all dev release test bench play clean size
 .DELETE_ON_ERROR:
@@ -133,6 +137,10 @@ $(BUILD)/rel/%.o: %.c | $(GEN)
 	@mkdir -p $(dir $@)
 	$(CC) $(REL_CFLAGS) -c -o $@ $<
 
+$(BUILD)/reldev/%.o: %.c | $(GEN)
+	@mkdir -p $(dir $@)
+	$(CC) $(RELDEV_CFLAGS) -c -o $@ $<
+
 $(BUILD)/dev/libmm.a: $(DEV_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
@@ -144,6 +152,9 @@ $(BUILD)/rel/libmm.a: $(REL_OBJ)
 # ---------------------------------------------------------------- programs
 $(BUILD)/missing-mesh-dev: $(BUILD)/dev/src/main/main_dev.o $(BUILD)/dev/libmm.a
 	$(CC) -o $@ $^ $(DEV_LIBS)
+
+$(BUILD)/missing-mesh-reldev: $(RELDEV_OBJ)
+	$(CC) $(REL_LINK) -o $@ $^ $(DEV_LIBS)
 
 # The raw release ELF, stripped of everything the loader does not read.
 $(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel/libmm.a
@@ -178,7 +189,7 @@ $(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a
 		$(filter-out %_test.c %/main.c,$(wildcard $(dir $<)*.c)) \
 		$(BUILD)/dev/libmm.a -lcmocka $(DEV_LIBS)
 
-test: all $(TEST_BINS) $(TOOLS)
+test: all $(BUILD)/missing-mesh-reldev $(TEST_BINS) $(TOOLS)
 	@sh tests/run.sh $(TEST_BINS)
 
 # ---------------------------------------------------------------- benchmarks
