@@ -207,7 +207,7 @@ END {
     print "  by module (most packed bytes first): kind          raw   packed"
     for (i = 1; i <= n; i++) print key[i], rows[i] | "sort -k1,1nr | cut -d\" \" -f2-"
     close("sort -k1,1nr | cut -d\" \" -f2-")
-    printf("    %-30s %-8s %8s %8d\n", "(shell stub)", "stub", "", stub)
+    printf("    %-30s %-8s %8s %8d\n", "(stub)", "stub", "", stub)
     printf("  %-41s %8d bytes\n", "sum of the packed costs", before + stub)
 }' "$work/costs"
 
