@@ -157,10 +157,11 @@ $(BUILD)/missing-mesh-reldev: $(RELDEV_OBJ)
 	$(CC) $(REL_LINK) -o $@ $^ $(DEV_LIBS)
 
 # The raw release ELF, stripped of everything the loader does not read.
-$(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel/libmm.a
-	$(CC) $(REL_LDFLAGS) -o $@.full $^ $(REL_LIBS)
+$(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel/libmm.a tools/pack/drop_sections.sh
+	$(CC) $(REL_LDFLAGS) -o $@.full $(filter %.o %.a,$^) $(REL_LIBS)
 	strip -s -R .comment -R .note -R .note.ABI-tag -R .note.gnu.property \
 		-R .gnu.hash.unused -R .eh_frame -R .eh_frame_hdr -o $@ $@.full
+	sh tools/pack/drop_sections.sh $@
 
 # The packed release: a POSIX sh stub followed by the LZMA stream.
 $(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pack/pack.sh tools/pack/size_report.sh \

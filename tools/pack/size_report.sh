@@ -36,7 +36,9 @@ stub_lines=$(sed -n '/^exit 1$/=' "$packed" | head -n 1)
 stub_bytes=$(head -n "$stub_lines" "$packed" | wc -c)
 
 # Sections that hold the program's own bytes: name, address, offset, size.
-readelf -SW "$elf" | sed -n 's/^ *\[ *[0-9]*\] *//p' |
+# ELF has no section table left (drop_sections.sh); FULL has the same loaded
+# layout.
+readelf -SW "$full" | sed -n 's/^ *\[ *[0-9]*\] *//p' |
     awk '$2 == "PROGBITS" && $7 ~ /A/ && $1 ~ /^\.(text|init|fini|rodata|data)/ { print $1, $3, $4, $5 }' \
         >"$work/sections"
 nm -S --defined-only -n "$full" | awk 'NF == 4 && $3 ~ /^[rRdD]$/' >"$work/data"
