@@ -15,6 +15,8 @@
 #include <stdbool.h>
 #include <GL/glcorearb.h>
 
+#include "config.h"
+
 typedef void *(*gl_proc_lookup)(const char *name);
 
 #define GL_FUNCTION(type, name) extern type name;
