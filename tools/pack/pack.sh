@@ -15,7 +15,8 @@ lzma=lc=4,lp=0,pb=0
 format="--format=raw --x86 --lzma1=$lzma"
 # A 1 MiB dictionary, larger than the ELF, compresses as well as preset 9e's 64 MiB
 # and needs a hundredth of the memory.
-compress() { xz --format=raw --x86 --lzma1=preset=9e,$lzma,dict=1MiB -c "$1"; }
+# The bt3 match finder finds a few better matches here than bt4 (-17).
+compress() { xz --format=raw --x86 --lzma1=preset=9e,$lzma,dict=1MiB,mf=bt3 -c "$1"; }
 if [ "$1" = --compress ]; then
     compress "$2"
     exit
