@@ -45,11 +45,12 @@ DEV_LIBS   := -lSDL2 -lEGL -lstb -lm
 # instructions left in source order repeat better than scheduled ones
 # (-fno-schedule-insns2, -1,600); compare chains beat jump tables (-40); the
 # other -fno- passes each make code that is shorter once packed (together
-# -230), though not always shorter raw. -g1 only adds line tables, which strip
+# -620), though not always shorter raw. -g1 only adds line tables, which strip
 # removes: the size report reads them to find each instruction's module.
 REL_OPT := -Oz -flto=auto -flto-partition=one -fno-schedule-insns2 -fno-jump-tables \
 	-fno-ipa-vrp -fno-code-hoisting -fno-partial-inlining -fno-tree-loop-im -fno-peephole2 \
-	-fno-shrink-wrap -g1
+	-fno-shrink-wrap -fno-caller-saves -fno-expensive-optimizations -fno-tree-forwprop \
+	-fno-thread-jumps -fno-tree-dominator-opts -g1
 REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD -MP \
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
