@@ -10,13 +10,14 @@ set -eu
 # raw stream carries no header, and its options cost fewer bytes in the stub
 # than the .xz container's; lc=4 (literal context from the whole previous
 # byte) with lp=pb=0 suits code mixed with tables. Preset 9e is the slowest.
-lzma=lc=4,lp=0,pb=0
-# The decoder needs no preset: any dictionary larger than the ELF will do.
-format="--format=raw --x86 --lzma1=$lzma"
+lzma=lc=4,pb=0
+# The decoder needs no preset (any dictionary larger than the ELF will do)
+# and lp is 0 by default; the stub carries these options, so short spellings.
+format="-Fraw --x86 --lzma1=$lzma"
 # A 1 MiB dictionary, larger than the ELF, compresses as well as preset 9e's 64 MiB
 # and needs a hundredth of the memory.
 # The bt3 match finder finds a few better matches here than bt4 (-17).
-compress() { xz --format=raw --x86 --lzma1=preset=9e,$lzma,dict=1MiB,mf=bt3 -c "$1"; }
+compress() { xz -Fraw --x86 --lzma1=preset=9e,$lzma,dict=1MiB,mf=bt3 -c "$1"; }
 if [ "$1" = --compress ]; then
     compress "$2"
     exit
