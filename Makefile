@@ -43,14 +43,16 @@ DEV_LIBS   := -lSDL2 -lEGL -lstb -lm
 # compile and to link: link-time optimisation in one partition sees the whole
 # program (inlining and dropping across modules, -2,800 bytes packed);
 # instructions left in source order repeat better than scheduled ones
-# (-fno-schedule-insns2, -1,600); compare chains beat jump tables (-40); the
-# other -fno- passes each make code that is shorter once packed (together
-# -620), though not always shorter raw. -g1 only adds line tables, which strip
+# (-fno-schedule-insns2, -1,600); compare chains beat jump tables (-40); -Oz,
+# the other -fno- passes and ABI data alignment each make code that packs
+# smaller, though not always smaller raw (together -830; measured one at a
+# time, then together). -g1 only adds line tables, which strip
 # removes: the size report reads them to find each instruction's module.
 REL_OPT := -Oz -flto=auto -flto-partition=one -fno-schedule-insns2 -fno-jump-tables \
 	-fno-ipa-vrp -fno-code-hoisting -fno-partial-inlining -fno-tree-loop-im -fno-peephole2 \
 	-fno-shrink-wrap -fno-caller-saves -fno-expensive-optimizations -fno-tree-forwprop \
-	-fno-thread-jumps -fno-tree-dominator-opts -g1
+	-fno-thread-jumps -fno-tree-dominator-opts -fno-move-loop-invariants \
+	-fno-combine-stack-adjustments -fno-ipa-sra -malign-data=abi -g1
 REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD -MP \
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
@@ -58,7 +60,7 @@ REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD
 # Sections sorted by name sit by module prefix, which packs better (-43).
 REL_LINK := $(REL_OPT) -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
-	-Wl,--sort-section=name -Wl,--no-eh-frame-hdr
+	-Wl,--sort-section=name -Wl,--no-eh-frame-hdr -Wl,--version-script=tools/pack/no_exports.ver
 REL_LDFLAGS := $(REL_LINK) -Wl,-Map,$(BUILD)/rel/missing-mesh.map
 # The dev program built with the release's compiler and linker flags: its
 # stills and WAV must equal the plain dev build's (tests/release_flags_test).
