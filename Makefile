@@ -162,11 +162,12 @@ $(BUILD)/rel/libmm.a: $(REL_OBJ)
 $(BUILD)/missing-mesh-dev: $(BUILD)/dev/src/main/main_dev.o $(BUILD)/dev/libmm.a
 	$(CC) -o $@ $^ $(DEV_LIBS)
 
-$(BUILD)/missing-mesh-reldev: $(RELDEV_OBJ)
-	$(CC) $(REL_LINK) -o $@ $^ $(DEV_LIBS)
+$(BUILD)/missing-mesh-reldev: $(RELDEV_OBJ) tools/pack/no_exports.ver
+	$(CC) $(REL_LINK) -o $@ $(filter %.o,$^) $(DEV_LIBS)
 
 # The raw release ELF, stripped of everything the loader does not read.
-$(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel/libmm.a tools/pack/drop_sections.sh
+$(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel/libmm.a tools/pack/drop_sections.sh \
+		tools/pack/no_exports.ver
 	$(CC) $(REL_LDFLAGS) -o $@.full $(filter %.o %.a,$^) $(REL_LIBS)
 	strip -s -R .comment -R .note -R .note.ABI-tag -R .note.gnu.property \
 		-R .gnu.hash.unused -R .eh_frame -R .eh_frame_hdr -o $@ $@.full
