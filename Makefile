@@ -45,14 +45,15 @@ DEV_LIBS   := -lSDL2 -lEGL -lstb -lm
 # instructions left in source order repeat better than scheduled ones
 # (-fno-schedule-insns2, -1,600); compare chains beat jump tables (-40); -Oz,
 # the other -fno- passes and ABI data alignment each make code that packs
-# smaller, though not always smaller raw (together -830; measured one at a
+# smaller, though not always smaller raw (together -950; measured one at a
 # time, then together). -g1 only adds line tables, which strip
 # removes: the size report reads them to find each instruction's module.
 REL_OPT := -Oz -flto=auto -flto-partition=one -fno-schedule-insns2 -fno-jump-tables \
 	-fno-ipa-vrp -fno-code-hoisting -fno-partial-inlining -fno-tree-loop-im -fno-peephole2 \
 	-fno-shrink-wrap -fno-caller-saves -fno-expensive-optimizations -fno-tree-forwprop \
 	-fno-thread-jumps -fno-tree-dominator-opts -fno-move-loop-invariants \
-	-fno-combine-stack-adjustments -fno-ipa-sra -malign-data=abi -g1
+	-fno-combine-stack-adjustments -fno-ipa-sra -fno-tree-loop-optimize -fno-ssa-phiopt \
+	-fno-tree-slsr -malign-data=abi -g1
 REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD -MP \
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
