@@ -31,6 +31,15 @@ static void release(int count, char **texts)
         free(texts[i]);
 }
 
+/* One source minified on its own must come out as EXPECTED. */
+static void assert_minified(const char *source, const char *expected)
+{
+    char *text;
+    minify(1, &text, &source);
+    assert_string_equal(text, expected);
+    release(1, &text);
+}
+
 static void varyings_match_across_stages_and_uniforms_keep_their_names(void **state)
 {
     const char *const sources[] = {
@@ -49,29 +58,20 @@ static void varyings_match_across_stages_and_uniforms_keep_their_names(void **st
 
 static void blanks_stay_where_tokens_would_join(void **state)
 {
-    const char *const sources[] = {"float f(float x) { return x - -x + 1.0; }\nfloat g() { return 0.50; }\n"};
-    char *texts[1];
-    minify(1, texts, sources);
-    assert_string_equal(texts[0], "float b(float a){return a- -a+1.;}float c(){return .5;}\n");
-    release(1, texts);
+    assert_minified("float f(float x) { return x - -x + 1.0; }\nfloat g() { return 0.50; }\n",
+                    "float b(float a){return a- -a+1.;}float c(){return .5;}\n");
 }
 
 static void swizzles_are_not_names(void **state)
 {
-    const char *const sources[] = {"void main() { vec4 x = vec4(1.0); float y = x.x + x.y; }"};
-    char *texts[1];
-    minify(1, texts, sources);
-    assert_string_equal(texts[0], "void main(){vec4 a=vec4(1.);float b=a.x+a.y;}\n");
-    release(1, texts);
+    assert_minified("void main() { vec4 x = vec4(1.0); float y = x.x + x.y; }",
+                    "void main(){vec4 a=vec4(1.);float b=a.x+a.y;}\n");
 }
 
 static void every_name_of_a_declaration_list_is_renamed(void **state)
 {
-    const char *const sources[] = {"void main() { float first = 1.0, second = first * 2.0; }"};
-    char *texts[1];
-    minify(1, texts, sources);
-    assert_string_equal(texts[0], "void main(){float a=1.,b=a*2.;}\n");
-    release(1, texts);
+    assert_minified("void main() { float first = 1.0, second = first * 2.0; }",
+                    "void main(){float a=1.,b=a*2.;}\n");
 }
 
 static void floats_lose_only_needless_digits(void **state)
@@ -89,11 +89,8 @@ static void floats_lose_only_needless_digits(void **state)
 
 static void preprocessor_lines_are_kept_whole(void **state)
 {
-    const char *const sources[] = {"#define SCALE 2.0\nvoid main() {}\n"};
-    char *texts[1];
-    minify(1, texts, sources);
-    assert_string_equal(texts[0], "#define SCALE 2.0\nvoid main(){}\n");
-    release(1, texts);
+    assert_minified("#define SCALE 2.0\nvoid main() {}\n",
+                    "#define SCALE 2.0\nvoid main(){}\n");
 }
 
 int main(void)
