@@ -1,7 +1,8 @@
 # Missing Mesh — one Makefile for both builds.
 #
 #   make            dev build (build/missing-mesh-dev) and packed release (build/missing-mesh)
-#   make release    packed release only, with the size report; fails above 65,536 bytes
+#   make release    packed release only, with the size report; fails above the
+#                   Linux number in size_budget.txt
 #   make test       every unit and integration test; ends with "N passed, N failed"
 #   make bench      benchmarks (generators, textures, rendering)
 #   make mutate     puts deliberate bugs in a scratch copy one at a time and
@@ -23,7 +24,10 @@
 
 CC      ?= cc
 BUILD   := build
-SIZE_LIMIT := 65536
+# The size ledger: the most bytes each release may take (one file, read by
+# this gate and by the tests).
+SIZE_BUDGET := size_budget.txt
+SIZE_LIMIT := $(shell awk '$$1 == "linux" { print $$2 }' $(SIZE_BUDGET))
 
 PKGS      := sdl2 egl
 PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
@@ -36,14 +40,34 @@ INCLUDE := -Isrc -I$(BUILD)/gen
 DEV_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(STB_CFLAGS) -O2 -g -DMM_DEV=1 -MMD -MP
 DEV_LIBS   := -lSDL2 -lEGL -lstb -lm
 
-# Release: every flag here removes bytes the intro does not need.
-REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) -Os -DMM_DEV=0 -MMD -MP \
+# Release: every flag here removes bytes the intro does not need, measured
+# after packing (issue 12; the README's Size section). REL_OPT is used to
+# compile and to link: link-time optimisation in one partition sees the whole
+# program (inlining and dropping across modules, -2,800 bytes packed);
+# instructions left in source order repeat better than scheduled ones
+# (-fno-schedule-insns2, -1,600); compare chains beat jump tables (-40); -Oz,
+# the other -fno- passes and ABI data alignment each make code that packs
+# smaller, though not always smaller raw (together -950; measured one at a
+# time, then together). -g1 only adds line tables, which strip
+# removes: the size report reads them to find each instruction's module.
+REL_OPT := -Oz -flto=auto -flto-partition=one -fno-schedule-insns2 -fno-jump-tables \
+	-fno-ipa-vrp -fno-code-hoisting -fno-partial-inlining -fno-tree-loop-im -fno-peephole2 \
+	-fno-shrink-wrap -fno-caller-saves -fno-expensive-optimizations -fno-tree-forwprop \
+	-fno-thread-jumps -fno-tree-dominator-opts -fno-move-loop-invariants \
+	-fno-combine-stack-adjustments -fno-ipa-sra -fno-tree-loop-optimize -fno-ssa-phiopt \
+	-fno-tree-slsr -malign-data=abi -g1
+REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD -MP \
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
 	-fno-pie -fvisibility=hidden -fmerge-all-constants -fno-plt -fno-math-errno
-REL_LDFLAGS := -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
+# Sections sorted by name sit by module prefix, which packs better (-43).
+REL_LINK := $(REL_OPT) -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
-	-Wl,-Map,$(BUILD)/rel/missing-mesh.map
+	-Wl,--sort-section=name -Wl,--no-eh-frame-hdr -Wl,--version-script=tools/pack/no_exports.ver
+REL_LDFLAGS := $(REL_LINK) -Wl,-Map,$(BUILD)/rel/missing-mesh.map
+# The dev program built with the release's compiler and linker flags: its
+# stills and WAV must equal the plain dev build's (tests/release_flags_test).
+RELDEV_CFLAGS := $(filter-out -DMM_DEV=0,$(REL_CFLAGS)) $(STB_CFLAGS) -DMM_DEV=1
 REL_LIBS   := -lSDL2 -lm
 # The release's own entry point (sys/sdl/sys_sdl_start.c, pulled out of the
 # library by -u) and its symbol versions (sys/sdl/release_abi.h) keep it
@@ -93,6 +117,7 @@ endif
 
 DEV_OBJ := $(patsubst %.c,$(BUILD)/dev/%.o,$(LIB_SRC))
 REL_OBJ := $(patsubst %.c,$(BUILD)/rel/%.o,$(LIB_SRC))
+RELDEV_OBJ := $(patsubst %.c,$(BUILD)/reldev/%.o,$(LIB_SRC) src/main/main_dev.c)
 
 .PHONY: all dev release test bench play clean size mutate
 .DELETE_ON_ERROR:
@@ -130,13 +155,19 @@ endef
 $(foreach t,$(notdir $(TOOL_DIRS)),$(eval $(call TOOL_RULE,$(t))))
 
 # ---------------------------------------------------------------- library objects
-$(BUILD)/dev/%.o: %.c | $(GEN)
+# Objects depend on the Makefile too: its flags are part of what they are
+# made from (an LTO object and a plain one must never be linked together).
+$(BUILD)/dev/%.o: %.c Makefile | $(GEN)
 	@mkdir -p $(dir $@)
 	$(CC) $(DEV_CFLAGS) -c -o $@ $<
 
-$(BUILD)/rel/%.o: %.c | $(GEN)
+$(BUILD)/rel/%.o: %.c Makefile | $(GEN)
 	@mkdir -p $(dir $@)
 	$(CC) $(REL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/reldev/%.o: %.c Makefile | $(GEN)
+	@mkdir -p $(dir $@)
+	$(CC) $(RELDEV_CFLAGS) -c -o $@ $<
 
 $(BUILD)/dev/libmm.a: $(DEV_OBJ)
 	@rm -f $@
@@ -150,16 +181,22 @@ $(BUILD)/rel/libmm.a: $(REL_OBJ)
 $(BUILD)/missing-mesh-dev: $(BUILD)/dev/src/main/main_dev.o $(BUILD)/dev/libmm.a
 	$(CC) -o $@ $^ $(DEV_LIBS)
 
+$(BUILD)/missing-mesh-reldev: $(RELDEV_OBJ) tools/pack/no_exports.ver
+	$(CC) $(REL_LINK) -o $@ $(filter %.o,$^) $(DEV_LIBS)
+
 # The raw release ELF, stripped of everything the loader does not read.
-$(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel/libmm.a
-	$(CC) $(REL_LDFLAGS) -o $@.full $^ $(REL_LIBS)
+$(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel/libmm.a tools/pack/drop_sections.sh \
+		tools/pack/no_exports.ver
+	$(CC) $(REL_LDFLAGS) -o $@.full $(filter %.o %.a,$^) $(REL_LIBS)
 	strip -s -R .comment -R .note -R .note.ABI-tag -R .note.gnu.property \
 		-R .gnu.hash.unused -R .eh_frame -R .eh_frame_hdr -o $@ $@.full
+	sh tools/pack/drop_sections.sh $@
 
 # The packed release: a POSIX sh stub followed by the LZMA stream.
-$(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pack/pack.sh tools/pack/size_report.sh
+$(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pack/pack.sh tools/pack/size_report.sh \
+		$(SIZE_BUDGET)
 	sh tools/pack/pack.sh $< $@
-	sh tools/pack/size_report.sh $@ $< $(BUILD)/rel/missing-mesh.map $(SIZE_LIMIT)
+	sh tools/pack/size_report.sh $@ $< $<.full $(SIZE_LIMIT) $(REL_OBJ)
 
 release: $(BUILD)/missing-mesh
 
@@ -187,7 +224,7 @@ $(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a $(TOOL_COMMON)
 $(BUILD)/tests/tests/quit_test $(BUILD)/bench/bench_quit: DEV_LIBS += -lX11
 $(BUILD)/tests/tests/quit_test: tests/release_driver.h
 
-test: all $(TEST_BINS) $(TOOLS)
+test: all $(BUILD)/missing-mesh-reldev $(TEST_BINS) $(TOOLS)
 	@sh tests/run.sh $(TEST_BINS)
 
 # ---------------------------------------------------------------- benchmarks

@@ -2,7 +2,8 @@
  * no newer than GLIBC_2.17 (2012), SDL2 functions that SDL 2.0.8 (2018)
  * already had, and no library beyond libc, libm and libSDL2 (libGL comes
  * through SDL's loader). The program is unpacked the way the stub does it,
- * from the line its `tail -n +N` names. */
+ * from the line its `tail -n +N` names, with the xz options its decoding
+ * line gives. */
 #include "test_util.h"
 
 #define GLIBC_MAJOR_LIMIT 2
@@ -17,7 +18,8 @@ static int unpack(void **state)
     snprintf(elf_path, sizeof elf_path, "%s/unpacked", test_scratch_dir());
     test_run_command(&run,
                      "r=%s/missing-mesh; n=$(sed -n 's/.*tail -n +\\([0-9]*\\).*/\\1/p' \"$r\" | head -n 1); "
-                     "tail -n +$n \"$r\" | xz -dc >%s",
+                     "o=$(sed -n 's/.*| $u \\(.*\\) >\"$f\".*/\\1/p' \"$r\" | head -n 1); "
+                     "tail -n +$n \"$r\" | xz -dc $o >%s",
                      test_build_dir(), elf_path);
     static char head[8];
     test_read_file(elf_path, head, 5);
@@ -33,7 +35,7 @@ static int remove_unpacked(void **state)
 
 static void no_glibc_symbol_is_newer_than_2_17(void **state)
 {
-    test_run_command(&run, "objdump -T %s", elf_path);
+    test_run_command(&run, "readelf -Ds -W %s", elf_path);
     assert_int_equal(run.status, 0);
     int versions = 0;
     for (const char *at = run.out; (at = strstr(at, "GLIBC_")); at++) {
@@ -47,8 +49,11 @@ static void no_glibc_symbol_is_newer_than_2_17(void **state)
         }
     }
     assert_true(versions > 0);  /* it was read: malloc and friends are there */
-    /* The version-needs table says the same as the symbols. */
-    test_run_command(&run, "readelf -V %s | grep -o 'GLIBC_[0-9.]*' | sort -t. -k2,2n | tail -n 1", elf_path);
+    /* The version-needs table says the same as the symbols. readelf finds
+     * it through the section table, which the release drops after linking,
+     * so it is read from the same link before that step. */
+    test_run_command(&run, "readelf -V %s/rel/missing-mesh.elf.full | grep -o 'GLIBC_[0-9.]*' | sort -t. -k2,2n | tail -n 1",
+                     test_build_dir());
     int major = 0, minor = 0;
     assert_int_equal(sscanf(run.out, "GLIBC_%d.%d", &major, &minor), 2);
     assert_true(major == GLIBC_MAJOR_LIMIT && minor <= GLIBC_MINOR_LIMIT);
@@ -72,7 +77,7 @@ static void every_sdl_function_it_calls_exists_in_sdl_2_0_8(void **state)
     static char list[65536];
     test_read_file(SDL_FUNCTIONS_FILE, list, sizeof list);
     assert_true(in_sdl_2_0_8(list, "SDL_Init"));  /* the list was read */
-    test_run_command(&run, "objdump -T %s | awk '/\\*UND\\*/ && $NF ~ /^SDL_/ {print $NF}'", elf_path);
+    test_run_command(&run, "readelf -Ds -W %s | awk '$7 == \"UND\" && $8 ~ /^SDL_/ {print $8}'", elf_path);
     assert_int_equal(run.status, 0);
     int imports = 0;
     static char names[TEST_OUTPUT_BYTES];
@@ -87,7 +92,7 @@ static void every_sdl_function_it_calls_exists_in_sdl_2_0_8(void **state)
 
 static void it_links_libc_libm_and_sdl2_only(void **state)
 {
-    test_run_command(&run, "objdump -p %s | awk '$1 == \"NEEDED\" {print $2}' | sort", elf_path);
+    test_run_command(&run, "readelf -d %s | sed -n 's/.*(NEEDED).*\\[\\(.*\\)\\]/\\1/p' | sort", elf_path);
     assert_int_equal(run.status, 0);
     static char names[TEST_OUTPUT_BYTES];
     strcpy(names, run.out);

@@ -18,7 +18,7 @@ for n in 1 2 3 15; do trap "exit $((128 + n))" $n; done
 # (status 126) moves on to the next candidate.
 for d in "${XDG_RUNTIME_DIR:-/-}" "${TMPDIR:-/-}" /tmp /var/tmp /dev/shm "${HOME:-/-}" .; do
 f=$(mktemp "$d/missing-mesh.XXXXXX" 2>/dev/null) || continue
-if tail -n +@SKIP@ "$0" | $u >"$f" && chmod 700 "$f" && exec 3<"$f"; then
+if tail -n +@SKIP@ "$0" | $u @XZ_FORMAT@ >"$f" && chmod 700 "$f" && exec 3<"$f"; then
 # Without /dev/fd (no /proc) the program runs by its name, which then stays.
 p=/dev/fd/3
 [ -e $p ] || p="$f"

@@ -19,18 +19,24 @@
 
 int main(void);
 
-__attribute__((used, noreturn)) static void sys_release_start(void)
+/* Not static: the assembly below calls it by this name, which link-time
+ * optimisation keeps only for externally visible functions. */
+__attribute__((used, noreturn)) void sys_release_start(void);
+__attribute__((used, noreturn)) void sys_release_start(void)
 {
     _exit(main());
 }
 
 /* The kernel enters with the stack 16-byte aligned; the call keeps the
- * alignment the ABI promises sys_release_start. */
-__asm__(".text\n"
-        ".globl _start\n"
-        "_start:\n"
-        "    xor %ebp, %ebp\n"
-        "    and $-16, %rsp\n"
-        "    call sys_release_start\n"
-        "    hlt\n");
+ * alignment the ABI promises sys_release_start. A naked C function rather
+ * than top-level assembly: symbols defined in top-level asm are invisible to
+ * link-time optimisation, so the linker could not pull _start out of the
+ * library and would drop the whole program. */
+__attribute__((naked, noreturn, used)) void _start(void)
+{
+    __asm__("xor %ebp, %ebp\n"
+            "and $-16, %rsp\n"
+            "call sys_release_start\n"
+            "hlt\n");
+}
 #endif
