@@ -13,10 +13,11 @@
 #include "sys/dev.h"
 
 /* Camera and light, with units. */
-#define FOG_DENSITY_PER_M 0.0022f
+#define FOG_DENSITY_PER_M 0.0011f
 #define CAMERA_ORBIT_RAD_S 0.12f      /* the --object studio camera */
 #define CAMERA_FOV_Y_RAD 0.9f
-#define SUN_DIRECTION vec3_make(-0.45f, 0.45f, -0.80f)
+/* A late-afternoon winter sun, 16 degrees up: long shadows, warm light. */
+#define SUN_DIRECTION vec3_make(-0.50f, 0.28f, -0.82f)
 #define BLIZZARD_FOG_COLOR vec3_make(0.86f, 0.88f, 0.91f)
 #define BLIZZARD_FOG_FACTOR 14.0f
 
@@ -194,6 +195,7 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
                             world->blizzard * 0.8f),
         .horizon = horizon,
         .fog_density = FOG_DENSITY_PER_M * (1 + BLIZZARD_FOG_FACTOR * world->blizzard),
+        .grade = vec3_make(beat->grade[0], beat->grade[1], beat->grade[2]),
         .sky = true,
         .viewport = gfx_letterbox(width, height),
     };
@@ -243,6 +245,7 @@ void frame_draw_object(const film_gpu *gpu, const film_world *world, int object,
         .zenith = vec3_make(0.32f, 0.33f, 0.35f),
         .horizon = vec3_make(0.62f, 0.63f, 0.65f),
         .fog_density = 0,
+        .grade = vec3_make(1, 1, 1),
         .sky = true,
         .viewport = gfx_letterbox(width, height),
     };
