@@ -24,8 +24,6 @@
 #define GRASS_TIP_R 0.97f
 #define GRASS_TIP_G 0.98f
 #define GRASS_TIP_B 1.00f
-/* The blade is white from 1 / FROST_RISE of its length up. */
-#define GRASS_FROST_RISE 1.8f
 /* Per-tuft seeds of a field: the field seed plus the index times an odd
    constant (2^64 / golden ratio) spreads neighbouring tufts' streams. */
 #define GRASS_TUFT_SEED_STEP 0x9e3779b97f4a7c15ull
@@ -113,10 +111,11 @@ static void grass_build_blade(rng_state *rng, vec3 position, geometry *g)
         if (face.y < 0)
             face = vec3_scale(face, -1);
         vec3 normal = vec3_normalize(vec3_add(face, vec3_make(0, GRASS_NORMAL_UP_WEIGHT, 0)));
-        /* Hoar frost whitens the upper blade, not only its last point:
-           the ribbon narrows to nothing at the tip, so a linear blend would
-           leave a dark speck with a white dot. */
-        float frost = along * GRASS_FROST_RISE < 1 ? along * GRASS_FROST_RISE : 1;
+        /* Hoar frost whitens the upper blade, not only its last point (an
+           ease-out: three quarters white at half height): the ribbon
+           narrows to nothing at the tip, so a linear blend would leave a
+           dark speck with a white dot. */
+        float frost = 1 - (1 - along) * (1 - along);
         float color[4] = {GRASS_ROOT_R + (GRASS_TIP_R - GRASS_ROOT_R) * frost,
                           GRASS_ROOT_G + (GRASS_TIP_G - GRASS_ROOT_G) * frost,
                           GRASS_ROOT_B + (GRASS_TIP_B - GRASS_ROOT_B) * frost, 1};

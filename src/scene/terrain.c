@@ -188,6 +188,8 @@ void terrain_generate(terrain *t, const terrain_desc *desc, float *buffer)
             float mountain = lifted > plains ? (lifted - plains) / (1 - plains) : 0;
             float fold = 1 - fabsf(2 * t->height[at] - 1);
             float crest = TERRAIN_RIDGE_FLOOR + TERRAIN_RIDGE_SPAN * fold * fold;
+            /* Towards the border the full height returns: the wall closes. */
+            crest += (1 - crest) * rim;
             t->rough[at] = d->rough_height_m * mountain * mountain * crest;
         }
     terrain_sum(t);
