@@ -1,6 +1,7 @@
 /* The look: stills in the middle of every outdoor shot must not be washed
- * out (few clipped pixels; the spread of brightness and the colour are
- * measured and printed), and the flight must show the mountains' rock. The shots
+ * out (spread of brightness, colour, few clipped pixels), the winter light
+ * must read (sky, sunlit snow and shadowed snow of distinct hue, the
+ * shadows bluer), and the flight must show the mountains' rock. The shots
  * come from the story's camera table, so a new shot is checked too. */
 #include "test_util.h"
 
@@ -121,8 +122,8 @@ static void every_beat_from_prologue_to_memory_has_a_shot(void **state)
         assert_true(seen[beat]);
 }
 
-/* The share of pixels at the top of the range; with it Hasler and
- * Süsstrunk's colourfulness and the spread of luma, for the record. */
+/* Hasler and Süsstrunk's colourfulness, the spread of luma, and the share
+ * of pixels at the top of the range. */
 static void outdoor_stills_are_not_washed_out(void **state)
 {
     int failures = 0;
@@ -143,11 +144,83 @@ static void outdoor_stills_are_not_washed_out(void **state)
         double clipped_share = clipped / n;
         print_message("# %6.2f s %-12s luma sd %5.1f colourfulness %5.1f clipped %4.1f %%\n", shots[s].seconds,
                       story_beats[shots[s].beat].id, luma_sd, colourfulness, 100 * clipped_share);
-        /* Guarded so far: the clipping. The issue's floors for the spread
-         * (40) and the colourfulness (25) are printed, not yet met. */
-        failures += clipped_share > 0.08;
+        failures += luma_sd < 40 || colourfulness < 25 || clipped_share > 0.08;
         stbi_image_free(image.rgba);
     }
+    assert_int_equal(failures, 0);
+}
+
+typedef struct look_hue {
+    double r, g, b;
+    int count;
+} look_hue;
+
+static void look_add(look_hue *h, const uint8_t *p)
+{
+    h->r += p[0], h->g += p[1], h->b += p[2];
+    h->count++;
+}
+
+/* Blue's share of the colour: how cold a set of pixels looks. */
+static double look_blueness(const look_hue *h)
+{
+    return h->b / (h->r + h->g + h->b + 1e-9);
+}
+
+/* Snow: ground pixels (between the middle and the caption band), bright,
+ * and either hardly saturated or blue (snow in the sky's light). */
+static bool look_is_snow(const uint8_t *p)
+{
+    int lo = p[0] < p[1] ? p[0] : p[1], hi = p[0] > p[1] ? p[0] : p[1];
+    lo = lo < p[2] ? lo : p[2];
+    hi = hi > p[2] ? hi : p[2];
+    return look_luma(p) > 70 && (hi - lo < 60 || p[2] == hi);
+}
+
+/* The brightest quarter of the snow is the sunlit snow, the darkest
+ * quarter the shadowed; the sky is the top rows. */
+static void outdoor_light_has_warm_sun_and_blue_shadows(void **state)
+{
+    int checked = 0, failures = 0;
+    for (int s = 0; s < shot_count; s++) {
+        story_setting setting = story_beats[shots[s].beat].setting;
+        if (setting != STORY_OUTDOOR && setting != STORY_ARRIVAL)
+            continue;
+        test_image image = look_load(s);
+        int histogram[256] = {0}, snow = 0, top = image.height / 2, bottom = image.height * 3 / 4;
+        look_hue sky = {0}, lit = {0}, shadow = {0};
+        for (int y = 0; y < image.height / 10; y++)
+            for (int x = 0; x < image.width; x++)
+                look_add(&sky, test_pixel(&image, x, y));
+        for (int y = top; y < bottom; y++)
+            for (int x = 0; x < image.width; x++)
+                if (look_is_snow(test_pixel(&image, x, y)))
+                    histogram[(int)look_luma(test_pixel(&image, x, y))]++, snow++;
+        int dark = 0, bright = 255;
+        for (int seen = 0; dark < 255 && seen + histogram[dark] < snow / 4; dark++)
+            seen += histogram[dark];
+        for (int seen = 0; bright > 0 && seen + histogram[bright] < snow / 4; bright--)
+            seen += histogram[bright];
+        for (int y = top; y < bottom; y++)
+            for (int x = 0; x < image.width; x++) {
+                const uint8_t *p = test_pixel(&image, x, y);
+                if (look_is_snow(p) && look_luma(p) >= bright)
+                    look_add(&lit, p);
+                else if (look_is_snow(p) && look_luma(p) <= dark)
+                    look_add(&shadow, p);
+            }
+        double sky_blue = look_blueness(&sky), lit_blue = look_blueness(&lit), shadow_blue = look_blueness(&shadow);
+        print_message("# %6.2f s blue share: sky %.3f, sunlit snow %.3f, shadowed snow %.3f\n", shots[s].seconds,
+                      sky_blue, lit_blue, shadow_blue);
+        /* The shadows take the blue sky's light, the sunlit snow the warm
+         * sun's: a viewer sees two colours of snow, not two greys, and a
+         * sky of a third. */
+        failures += snow < image.width * (bottom - top) / 8 || shadow_blue < lit_blue + 0.015 ||
+                    fabs(sky_blue - lit_blue) < 0.015;
+        stbi_image_free(image.rgba);
+        checked++;
+    }
+    assert_true(checked >= 3);
     assert_int_equal(failures, 0);
 }
 
@@ -183,6 +256,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(every_beat_from_prologue_to_memory_has_a_shot),
         cmocka_unit_test(outdoor_stills_are_not_washed_out),
+        cmocka_unit_test(outdoor_light_has_warm_sun_and_blue_shadows),
         cmocka_unit_test(flight_shows_rock_faces),
     };
     return cmocka_run_group_tests(tests, look_setup, look_teardown);

@@ -59,6 +59,7 @@ typedef struct render_frame {
     vec3 eye, target;
     float fov_y;                /* radians */
     vec3 sun_direction;         /* towards the sun */
+    vec3 sun_color;             /* its light on a surface facing it (linear, may exceed 1) */
     vec3 zenith, horizon;       /* sky colours; the horizon is also the fog */
     float fog_density;          /* per metre */
     vec3 grade;                 /* colour grade: a gain per channel, 1 = none */

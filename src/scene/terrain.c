@@ -189,7 +189,7 @@ void terrain_generate(terrain *t, const terrain_desc *desc, float *buffer)
             float fold = 1 - fabsf(2 * t->height[at] - 1);
             float crest = TERRAIN_RIDGE_FLOOR + TERRAIN_RIDGE_SPAN * fold * fold;
             /* Towards the border the full height returns: the wall closes. */
-            crest += (1 - crest) * rim;
+            crest += (1 - crest) * rim * rim * rim;
             t->rough[at] = d->rough_height_m * mountain * mountain * crest;
         }
     terrain_sum(t);

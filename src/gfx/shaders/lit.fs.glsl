@@ -4,6 +4,7 @@
 // it; a filmic tone curve and the beat's colour grade. Light is summed in
 // linear terms (colours squared in, square root out).
 uniform vec3 u_sun_direction;
+uniform vec3 u_sun_color;       // linear, may exceed 1
 uniform vec3 u_camera;
 uniform vec3 u_horizon;
 uniform vec3 u_grade;           // the beat's colour grade, a gain per channel
@@ -30,8 +31,7 @@ in vec2 v_uv;
 in vec3 v_shadow;
 out vec4 o_color;
 
-const vec3 SUN = vec3(1.0, 0.62, 0.34) * 3.0;
-const vec3 SKY = vec3(0.14, 0.28, 0.75) * 0.55;
+const vec3 SKY = vec3(0.2, 0.32, 0.68) * 0.8;
 const vec3 ROCK = vec3(0.3, 0.25, 0.21);
 
 float sun_visibility(vec3 p, float slope)
@@ -79,12 +79,24 @@ void main()
     albedo = mix(albedo, ROCK * detail, rock);
     albedo = mix(albedo, albedo * texture(u_surface, v_uv).rgb, u_surface_amount);
     albedo *= albedo;
+    // Wind-packed drifts: two trains of ripples across the snow (a few
+    // metres and about one), bent by each other and by the coarse texture
+    // so they never look ruled, tilt the normal by their exact slope; the
+    // drifts take the sun on one side and the blue sky on the other.
+    // Faded out before a ripple gets too thin for its pixels.
+    vec2 q = v_world.xz;
+    vec2 k1 = vec2(1.9, 0.7), k2 = vec2(-2.3, 4.1);
+    float bend = 0.8 * sin(dot(q, k2 * 0.31)) + 11.0 * coarse.r;
+    vec2 slope = cos(dot(q, k1) + bend) * (k1 + 0.8 * cos(dot(q, k2 * 0.31)) * k2 * 0.31) * 0.1
+               + cos(dot(q, k2) + bend) * k2 * 0.02;
+    float drift = u_detail_terrain * (1.0 - rock) * clamp(1.0 - distance / 100.0, 0.0, 1.0);
+    normal = normalize(normal - vec3(slope.x, 0.0, slope.y) * drift);
 
     float facing = dot(normal, u_sun_direction);
     float sun = max(facing, 0.0) * sun_visibility(v_shadow, 1.0 - abs(facing));
     float sky = 0.55 + 0.45 * normal.y;
     float bounce = 0.5 - 0.5 * normal.y;
-    vec3 light = SUN * sun + SKY * sky + SUN * bounce * 0.12;
+    vec3 light = u_sun_color * sun + SKY * sky + u_sun_color * bounce * 0.12;
     vec3 color = albedo * light;
     // Glints: each 8 cm cell of sunlit snow has a tilted facet that flashes
     // when it mirrors the sun into the eye; faded out before the cells get
@@ -93,7 +105,7 @@ void main()
     vec3 facet = normalize(normal + (vec3(cell_hash(cell), cell_hash(cell + 7.1), cell_hash(cell + 3.3)) - 0.5) * 0.5);
     float mirror = max(dot(reflect(-view, facet), u_sun_direction), 0.0);
     float glint = step(0.6, cell_hash(cell + 11.0)) * pow(mirror, 90.0) * (1.0 - rock) * u_detail_terrain;
-    color += SUN * sun * glint * 6.0 * clamp(2.0 - distance / 12.0, 0.0, 1.0);
+    color += u_sun_color * sun * glint * 6.0 * clamp(2.0 - distance / 12.0, 0.0, 1.0);
 
     // Height fog: denser low down, thinning above the valley (1/e every
     // 80 m: the ray's mean density), and lit by the sun when looking
@@ -102,11 +114,14 @@ void main()
     float thinning = abs(rise) > 1.0 ? (exp(-u_camera.y / 80.0) - exp(-v_world.y / 80.0)) * 80.0 / rise
                                      : exp(-u_camera.y / 80.0);
     float fog = 1.0 - exp(-distance * u_fog_density * max(thinning, 0.05));
-    vec3 air = u_horizon * u_horizon + SUN * 0.2 * pow(max(dot(-view, u_sun_direction), 0.0), 8.0);
+    // The glow is the air's, as bright as the horizon: none in black space.
+    vec3 air = u_horizon * u_horizon * (1.0 + u_sun_color * 0.2 * pow(max(dot(-view, u_sun_direction), 0.0), 8.0));
     color = mix(color, air, fog) * u_grade;
     // A filmic curve (a toe and a soft shoulder); emissive surfaces keep
     // their own colour, only fogged.
     color = color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14);
+    // The curve greys the brights; winter light keeps its colours.
+    color = max(mix(vec3(dot(color, vec3(0.3, 0.59, 0.11))), color, 1.3), 0.0);
     color = mix(color, mix(albedo, air, fog), u_unlit);
     o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), v_color.a * u_tint.a);
 }
