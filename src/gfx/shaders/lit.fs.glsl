@@ -89,7 +89,7 @@ void main()
     float bend = 0.8 * sin(dot(q, k2 * 0.31)) + 11.0 * coarse.r;
     vec2 slope = cos(dot(q, k1) + bend) * (k1 + 0.8 * cos(dot(q, k2 * 0.31)) * k2 * 0.31) * 0.1
                + cos(dot(q, k2) + bend) * k2 * 0.02;
-    float drift = u_detail_terrain * (1.0 - rock) * clamp(1.0 - distance / 100.0, 0.0, 1.0);
+    float drift = u_detail_terrain * (1.0 - rock) * clamp(1.5 - distance / 30.0, 0.0, 1.0);
     normal = normalize(normal - vec3(slope.x, 0.0, slope.y) * drift);
 
     float facing = dot(normal, u_sun_direction);
