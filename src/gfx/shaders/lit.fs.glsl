@@ -84,13 +84,17 @@ void main()
     // so they never look ruled, tilt the normal by their exact slope; the
     // drifts take the sun on one side and the blue sky on the other.
     // Faded out before a ripple gets too thin for its pixels.
-    vec2 q = v_world.xz;
-    vec2 k1 = vec2(1.9, 0.7), k2 = vec2(-2.3, 4.1);
-    float bend = 0.8 * sin(dot(q, k2 * 0.31)) + 11.0 * coarse.r;
-    vec2 slope = cos(dot(q, k1) + bend) * (k1 + 0.8 * cos(dot(q, k2 * 0.31)) * k2 * 0.31) * 0.1
-               + cos(dot(q, k2) + bend) * k2 * 0.02;
-    float drift = u_detail_terrain * (1.0 - rock) * clamp(1.5 - distance / 30.0, 0.0, 1.0);
-    normal = normalize(normal - vec3(slope.x, 0.0, slope.y) * drift);
+    // Drifts and glints are near terrain only: far fragments skip them.
+    bool near_snow = u_detail_terrain > 0.5 && distance < 45.0;
+    if (near_snow) {
+        vec2 q = v_world.xz;
+        vec2 k1 = vec2(1.9, 0.7), k2 = vec2(-2.3, 4.1);
+        float bend = 0.8 * sin(dot(q, k2 * 0.31)) + 11.0 * coarse.r;
+        vec2 slope = cos(dot(q, k1) + bend) * (k1 + 0.8 * cos(dot(q, k2 * 0.31)) * k2 * 0.31) * 0.1
+                   + cos(dot(q, k2) + bend) * k2 * 0.02;
+        float drift = (1.0 - rock) * clamp(1.5 - distance / 30.0, 0.0, 1.0);
+        normal = normalize(normal - vec3(slope.x, 0.0, slope.y) * drift);
+    }
 
     float facing = dot(normal, u_sun_direction);
     float sun = max(facing, 0.0) * sun_visibility(v_shadow, 1.0 - abs(facing));
@@ -101,11 +105,13 @@ void main()
     // Glints: each 8 cm cell of sunlit snow has a tilted facet that flashes
     // when it mirrors the sun into the eye; faded out before the cells get
     // smaller than a few pixels, so they never shimmer.
-    vec3 cell = floor(v_world * 12.0);
-    vec3 facet = normalize(normal + (vec3(cell_hash(cell), cell_hash(cell + 7.1), cell_hash(cell + 3.3)) - 0.5) * 0.5);
-    float mirror = max(dot(reflect(-view, facet), u_sun_direction), 0.0);
-    float glint = step(0.6, cell_hash(cell + 11.0)) * pow(mirror, 90.0) * (1.0 - rock) * u_detail_terrain;
-    color += u_sun_color * sun * glint * 6.0 * clamp(2.0 - distance / 12.0, 0.0, 1.0);
+    if (near_snow && distance < 24.0) {
+        vec3 cell = floor(v_world * 12.0);
+        vec3 facet = normalize(normal + (vec3(cell_hash(cell), cell_hash(cell + 7.1), cell_hash(cell + 3.3)) - 0.5) * 0.5);
+        float mirror = max(dot(reflect(-view, facet), u_sun_direction), 0.0);
+        float glint = step(0.6, cell_hash(cell + 11.0)) * pow(mirror, 90.0) * (1.0 - rock);
+        color += u_sun_color * sun * glint * 6.0 * clamp(2.0 - distance / 12.0, 0.0, 1.0);
+    }
 
     // Height fog: denser low down, thinning above the valley (1/e every
     // 80 m: the ray's mean density), and lit by the sun when looking
