@@ -1,7 +1,9 @@
 /* bench_capture — how fast --capture films the intro on the current GL
    (llvmpipe on a machine without a GPU): film seconds per wall-clock second
    at 640x360 and 1280x720, H.264 as the party version, 30 fps, over the
-   same span of the journey, in one process. Skips (exit 0) without ffmpeg. */
+   same span of the film (30-90 s: wilderness, the journey and its blizzard,
+   the placeholder), in one process. MM_BENCH_QUICK=1 films only its first
+   6 s. Skips (exit 0) without ffmpeg. */
 #include "bench_util.h"
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,8 +12,9 @@
 
 #include "dev/capture.h"
 
-#define SPAN_FROM_S 50.0
-#define SPAN_S 4.0
+#define SPAN_FROM_S 30.0
+#define SPAN_S 60.0
+#define QUICK_SPAN_S 6.0
 
 int main(void)
 {
@@ -20,6 +23,9 @@ int main(void)
         return 0;
     }
     static const int sizes[2][2] = {{640, 360}, {1280, 720}};
+    const char *quick = getenv("MM_BENCH_QUICK");
+    double span = quick && quick[0] == '1' ? QUICK_SPAN_S : SPAN_S;
+    printf("capture %.0f-%.0f s, H.264, 30 fps\n", SPAN_FROM_S, SPAN_FROM_S + span);
     char path[64];
     snprintf(path, sizeof path, "/tmp/missing-mesh-bench-%d.mp4", (int)getpid());
     printf("%-10s %12s %22s\n", "size", "wall s", "film s per wall s");
@@ -29,14 +35,14 @@ int main(void)
                              .height = sizes[i][1],
                              .fps = 30,
                              .from_us = (int64_t)(SPAN_FROM_S * 1e6),
-                             .to_us = (int64_t)((SPAN_FROM_S + SPAN_S) * 1e6)};
+                             .to_us = (int64_t)((SPAN_FROM_S + span) * 1e6)};
         double start = bench_seconds_now();
         int status = capture_run(&desc);
         double wall = bench_seconds_now() - start;
         remove(path);
         if (status != 0)
             return 1;
-        printf("%4dx%-5d %12.2f %22.3f\n", sizes[i][0], sizes[i][1], wall, SPAN_S / wall);
+        printf("%4dx%-5d %12.2f %22.3f\n", sizes[i][0], sizes[i][1], wall, span / wall);
     }
     return 0;
 }

@@ -1,20 +1,36 @@
 /* bench_render — what the film costs to draw and to prepare on the current
    GL (llvmpipe on a machine without a GPU):
-     - frame time of the film's world view at 1280x720 and 640x360, at a few
-       film times, in one process so the two sizes compare directly;
-     - precalc time and triangle count of every object.
-   Prints a table; exits 1 only if no GL context can be had. */
+     - precalc total, and each object's precalc time and triangle count;
+     - the frame time of the middle of every shot of the story's camera
+       keys (the median of a few frames each) at 640x360 and 1280x720, in
+       one process so the two sizes compare directly;
+     - for every shot of an outdoor beat (prologue to memory), the grass
+       tufts, bushes and snowflakes drawn in view within 60 m of the camera,
+       so thinning for speed cannot quietly lose the thin features.
+   MM_BENCH_QUICK=1 times fewer frames. Prints a table; exits 1 only if no
+   GL context can be had. */
 #include "bench_util.h"
 #include <stdio.h>
+#include <stdlib.h>
 #include <time.h>
 
 #include "frame/frame.h"
 #include "sys/headless/offscreen.h"
 
-#define WARMUP_FRAMES 2
-#define TIMED_FRAMES 12
+#define WARMUP_FRAMES 1
+#define TIMED_FRAMES 5
+#define QUICK_TIMED_FRAMES 3
+#define MAX_SHOTS 64
 
-static double frame_ms(const film_gpu *gpu, film_world *world, double film_seconds, int width, int height)
+static int compare_doubles(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The median frame time in ms, and what the last frame drew. */
+static double frame_ms(const film_gpu *gpu, film_world *world, double film_seconds, int width, int height,
+                       int frames, film_census *census)
 {
     gfx_target target;
     if (!gfx_target_create(&target, width, height))
@@ -24,13 +40,36 @@ static double frame_ms(const film_gpu *gpu, film_world *world, double film_secon
     for (int i = 0; i < WARMUP_FRAMES; i++)
         frame_draw(gpu, world, t_us, width, height);
     glFinish();
-    double start = bench_seconds_now();
-    for (int i = 0; i < TIMED_FRAMES; i++)
+    double times[TIMED_FRAMES];
+    for (int i = 0; i < frames; i++) {
+        film_census_take();
+        double start = bench_seconds_now();
         frame_draw(gpu, world, t_us, width, height);
-    glFinish();
-    double elapsed = bench_seconds_now() - start;
+        glFinish();
+        times[i] = bench_seconds_now() - start;
+        *census = film_census_take();
+    }
     gfx_target_free(&target);
-    return elapsed * 1e3 / TIMED_FRAMES;
+    qsort(times, (size_t)frames, sizeof times[0], compare_doubles);
+    return times[frames / 2] * 1e3;
+}
+
+/* The middle of every shot: from a key marked STORY_CUT to the next. */
+static int shot_middles(double *seconds)
+{
+    int count = 0;
+    for (int k = 0; k < story_camera_key_count && count < MAX_SHOTS; k++) {
+        if (!(story_camera_keys[k].cut & STORY_CUT))
+            continue;
+        float end = STORY_END_BAR;
+        for (int next = k + 1; next < story_camera_key_count; next++)
+            if (story_camera_keys[next].cut & STORY_CUT) {
+                end = story_camera_keys[next].bar;
+                break;
+            }
+        seconds[count++] = STORY_BAR_SECONDS(0.5 * (story_camera_keys[k].bar + end));
+    }
+    return count;
 }
 
 int main(void)
@@ -39,6 +78,8 @@ int main(void)
         fprintf(stderr, "bench_render: no headless OpenGL 3.3 context\n");
         return 1;
     }
+    const char *quick = getenv("MM_BENCH_QUICK");
+    int frames = quick && quick[0] == '1' ? QUICK_TIMED_FRAMES : TIMED_FRAMES;
     static film_gpu gpu;
     static film_world world;
     double start = bench_seconds_now();
@@ -50,17 +91,21 @@ int main(void)
         printf("%-22s %7.2f ms %12d\n", film_object_name(i), gpu.build_seconds[i] * 1e3,
                gpu.meshes[i].index_count / 3);
 
-    film_world_advance(&world, (int64_t)(60.0 * 1e6));
-    printf("particles at 60 s: %d snowflakes drawn (up to %d in the blizzard), %d glyphs in the fall, "
-           "flag %dx%d cells\n", world.snow.active, SNOW_BLIZZARD_COUNT, world.rain.count, world.flag.columns,
-           world.flag.rows);
-
-    static const double times[] = {20.0, 60.0, 100.0, 120.0};
-    printf("\n%-10s %14s %14s %8s\n", "film time", "1280x720 ms", "640x360 ms", "ratio");
-    for (size_t i = 0; i < sizeof times / sizeof times[0]; i++) {
-        double large = frame_ms(&gpu, &world, times[i], 1280, 720);
-        double small = frame_ms(&gpu, &world, times[i], 640, 360);
-        printf("%8.1f s %14.2f %14.2f %8.2f\n", times[i], large, small, large / small);
+    double middles[MAX_SHOTS];
+    int shots = shot_middles(middles);
+    printf("\nframe time, median of %d, at the middle of every shot; drawn in view within %.0f m\n", frames,
+           FILM_CENSUS_RADIUS_M);
+    printf("%8s  %-13s %12s %12s %7s %7s %7s\n", "film s", "beat", "640x360 ms", "1280x720 ms", "tufts",
+           "bushes", "flakes");
+    for (int i = 0; i < shots; i++) {
+        film_census census;
+        double small = frame_ms(&gpu, &world, middles[i], 640, 360, frames, &census);
+        double large = frame_ms(&gpu, &world, middles[i], 1280, 720, frames, &census);
+        int beat = story_beat_at((float)middles[i]);
+        printf("%8.2f  %-13s %12.2f %12.2f", middles[i], story_beats[beat].id, small, large);
+        if (beat <= BEAT_MEMORY)
+            printf(" %7d %7d %7d", census.grass_tufts, census.bushes, census.snowflakes);
+        printf("\n");
     }
     frame_free(&gpu);
     offscreen_close();

@@ -12,6 +12,7 @@
 #define MM_WORLD_FAMILY_H
 
 #include "render/render.h"
+#include "world/objects.h"
 #include "world/state.h"
 
 struct model_frame {
@@ -63,6 +64,15 @@ static inline void world_draw_mesh(const model *m, const model_frame *frame, int
 /* The yaw that turns a label at `at` to face the camera, like an editor's
  * gizmo. */
 float world_label_yaw(vec3 at, const scene_view *view);
+
+#if MM_DEV
+/* Counts one thing at `at` the colour pass draws, when it is in view and
+ * near the camera (film_census_take, objects.h). */
+void world_census_count(int *counter, vec3 at, const scene_view *view);
+extern film_census world_census;
+#else
+#define world_census_count(counter, at, view) ((void)0)
+#endif
 
 /* The ones and zeros stream at this speed while the narrator falls. */
 #define WORLD_RAIN_FALL_SPEED_M_S 12.0f

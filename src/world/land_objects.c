@@ -77,13 +77,17 @@ static void ice_draw(const model *m, const scene_view *view, const model_frame *
 
 static const model_class ice_class = {"ice", 0, 0, ice_draw, 0};
 
+/* Where the tufts stand, kept from the build. */
+static vec3 grass_spots[GRASS_TUFTS];
+static int grass_spot_count;
+
 static void build_grass(geometry *g)
 {
-    static vec3 spots[GRASS_TUFTS];
     const stage_land *land = stage_land_get();
-    int placed = grass_place(&land->ground, &land->ice, GRASS_SEED,
-                             (grass_area){STAGE_CLEARING_X, STAGE_CLEARING_Z, GRASS_RADIUS_M}, GRASS_TUFTS, spots);
-    grass_build_field(spots, placed, GRASS_SEED, g);
+    grass_spot_count = grass_place(&land->ground, &land->ice, GRASS_SEED,
+                                   (grass_area){STAGE_CLEARING_X, STAGE_CLEARING_Z, GRASS_RADIUS_M}, GRASS_TUFTS,
+                                   grass_spots);
+    grass_build_field(grass_spots, grass_spot_count, GRASS_SEED, g);
 }
 
 static void grass_draw(const model *m, const scene_view *view, const model_frame *frame)
@@ -92,11 +96,28 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
     const render_material frozen = {.tint = {1, 1, 1, 1}, .double_sided = true, .no_shadow = true};
     mat4 placement = model_matrix(m);
     render_mesh(&frame->gpu->meshes[FILM_OBJECT_GRASS], &placement, &frozen);
+#if MM_DEV
+    for (int i = 0; i < grass_spot_count; i++)
+        world_census_count(&world_census.grass_tufts, grass_spots[i], view);
+#endif
 }
 
 static const model_class grass_class = {"grass", 0, 0, grass_draw, 0};
 
 /* ------------------------------------------------------------ bushes */
+
+/* Bush i's angle round the ring and its foot on the ground. */
+static float bush_angle(int i)
+{
+    return (float)i * (2 * MM_PI / BUSH_COUNT) + 0.4f;
+}
+
+static vec3 bush_foot(int i)
+{
+    float angle = bush_angle(i), radius = BUSH_RING_RADIUS_M * (0.8f + 0.1f * (float)(i % 4));
+    float x = STAGE_CLEARING_X + sinf(angle) * radius, z = STAGE_CLEARING_Z + cosf(angle) * radius;
+    return vec3_make(x, stage_ground_height(x, z) - 0.05f, z);
+}
 
 static void build_bushes(geometry *g)
 {
@@ -107,11 +128,7 @@ static void build_bushes(geometry *g)
         bush_generate(&desc, &shrub);
         int first = g->vertex_count;
         bush_build_geometry(&shrub, g);
-        float angle = (float)i * (2 * MM_PI / BUSH_COUNT) + 0.4f;
-        float radius = BUSH_RING_RADIUS_M * (0.8f + 0.1f * (float)(i % 4));
-        float x = STAGE_CLEARING_X + sinf(angle) * radius, z = STAGE_CLEARING_Z + cosf(angle) * radius;
-        mat4 placement = mat4_placement(vec3_make(x, stage_ground_height(x, z) - 0.05f, z), angle * 2.3f, 0,
-                                        1.6f + 0.3f * (float)(i % 3));
+        mat4 placement = mat4_placement(bush_foot(i), bush_angle(i) * 2.3f, 0, 1.6f + 0.3f * (float)(i % 3));
         geometry_transform(g, first, &placement);
     }
 }
@@ -120,6 +137,10 @@ static void bushes_draw(const model *m, const scene_view *view, const model_fram
 {
     const render_material bark = {.tint = {1, 1, 1, 1}};
     world_draw_mesh(m, frame, FILM_OBJECT_BUSHES, &bark);
+#if MM_DEV
+    for (int i = 0; i < BUSH_COUNT; i++)
+        world_census_count(&world_census.bushes, bush_foot(i), view);
+#endif
 }
 
 static const model_class bushes_class = {"bushes", 0, 0, bushes_draw, 0};

@@ -49,6 +49,10 @@ static void snow_draw(const model *m, const scene_view *view, const model_frame 
     const snow_state *snow = &frame->world->snow;
     const float white[4] = {0.97f, 0.98f, 1.0f, 0.9f};
     render_points(snow->flakes, sizeof(snow_flake), snow->active, white);
+#if MM_DEV
+    for (int i = 0; i < snow->active; i++)
+        world_census_count(&world_census.snowflakes, snow->flakes[i].position, view);
+#endif
 }
 
 static const model_class snow_class = {"snow", snow_reset_model, snow_step_model, snow_draw, 0};
