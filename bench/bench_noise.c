@@ -2,8 +2,11 @@
    grids the intro generates, next to stb_perlin's fBm on the same grids.
 
    Prints one table row per grid: best-of-N milliseconds for noise_generate
-   and for stb_perlin_fbm_noise3 (6 octaves, lacunarity 2, gain 0.5), the
-   ratio ours/stb and the cost per element. Always exits 0. */
+   (its 2-D and 3-D paths), for the general N-D refinement it is checked
+   against (noise_generate_nd), and for stb_perlin_fbm_noise3 (6 octaves,
+   lacunarity 2, gain 0.5); the ratio ours/stb, how many times faster
+   than stb, and the cost per element. One thread; every call computes its
+   grid from scratch. Always exits 0. */
 #include "bench_util.h"
 #include <stdio.h>
 #include <stdlib.h>
@@ -47,8 +50,8 @@ int main(void)
         { "3-D 64x64x64 wrapping", { .size = { 64, 64, 64 }, .wrap = { true, true, true }, .seed = 1 } },
         { "2-D 1024x1024 heightmap", { .size = { 1024, 1024 }, .seed = 2 } },
     };
-    printf("%-26s %10s %10s %8s %12s %12s\n", "grid (best of 5)", "ours ms", "stb ms", "ours/stb", "ours ns/elt",
-           "stb ns/elt");
+    printf("%-26s %10s %10s %10s %8s %8s %12s %12s\n", "grid (best of 5)", "ours ms", "N-D ms", "stb ms",
+           "ours/stb", "stb/ours", "ours ns/elt", "stb ns/elt");
     float checksum = 0;
     for (size_t g = 0; g < sizeof grids / sizeof grids[0]; g++) {
         const noise_desc *desc = &grids[g].desc;
@@ -58,20 +61,26 @@ int main(void)
             printf("%-26s out of memory\n", grids[g].name);
             continue;
         }
-        double best_ours = 1e30, best_stb = 1e30;
+        double best_ours = 1e30, best_general = 1e30, best_stb = 1e30;
         for (int rep = 0; rep < REPETITIONS; rep++) {
             double start = bench_seconds_now();
             noise_generate(desc, values);
             double ours = bench_seconds_now() - start;
             checksum += values[count / 2];
             start = bench_seconds_now();
+            noise_generate_nd(desc, values);
+            double general = bench_seconds_now() - start;
+            checksum += values[count / 2];
+            start = bench_seconds_now();
             checksum += fill_with_stb_fbm(desc, values);
             double stb = bench_seconds_now() - start;
             best_ours = ours < best_ours ? ours : best_ours;
             best_stb = stb < best_stb ? stb : best_stb;
+            best_general = general < best_general ? general : best_general;
         }
-        printf("%-26s %10.2f %10.2f %8.3f %12.1f %12.1f\n", grids[g].name, best_ours * 1e3, best_stb * 1e3,
-               best_ours / best_stb, best_ours * 1e9 / (double)count, best_stb * 1e9 / (double)count);
+        printf("%-26s %10.2f %10.2f %10.2f %8.3f %8.1f %12.1f %12.1f\n", grids[g].name, best_ours * 1e3,
+               best_general * 1e3, best_stb * 1e3, best_ours / best_stb, best_stb / best_ours,
+               best_ours * 1e9 / (double)count, best_stb * 1e9 / (double)count);
         free(values);
     }
     printf("(checksum %g)\n", (double)checksum);

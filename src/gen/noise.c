@@ -114,6 +114,49 @@ static int noise_interval_end(int span, int low, int depth)
     return hi;
 }
 
+/* amplitude[j]: offset half-width for a point whose nearest set neighbour
+   is 2^j .. 2^(j+1)-1 elements away. */
+static void noise_amplitudes(const noise_grid *grid, float range, float smoothing, float *amplitude)
+{
+    int top_octave = 0;
+    for (int axis = 0; axis < grid->dims; axis++)
+        if (grid->span[axis] >= 2) {
+            int octave = noise_octave(noise_split(grid->span[axis]));
+            if (octave > top_octave)
+                top_octave = octave;
+        }
+    amplitude[top_octave] = range / smoothing;
+    for (int octave = top_octave; octave > 0; octave--)
+        amplitude[octave - 1] = amplitude[octave] / smoothing;
+}
+
+/* How an interval of `width` >= 2 splits: where (below = its distance
+   from the low end), the weights of its two ends, the octave of the
+   point's offset. */
+typedef struct noise_cut {
+    int below;
+    float weight_below, weight_above;
+    int octave;
+} noise_cut;
+
+static noise_cut noise_cut_of(int width, noise_weights weights)
+{
+    noise_cut cut = {.below = noise_split(width)};
+    int below = cut.below, above = width - below;
+    if (weights == NOISE_WEIGHTS_THESIS && below != above) {
+        /* Interval of width + 1 elements (see noise.h). */
+        cut.weight_below = (float)above / (float)(width + 1);
+        cut.weight_above = (float)(below + 1) / (float)(width + 1);
+    } else if (weights == NOISE_WEIGHTS_THESIS) {
+        cut.weight_below = cut.weight_above = 0.5f;
+    } else {
+        cut.weight_below = 1.0f / (float)below;
+        cut.weight_above = 1.0f / (float)above;
+    }
+    cut.octave = noise_octave(below < above ? below : above);
+    return cut;
+}
+
 static int noise_bit_count(unsigned bits)
 {
     int count = 0;
@@ -130,19 +173,8 @@ static void noise_fill(const noise_desc *desc, float *out, noise_trace_fn trace,
     float range = desc->range > 0 ? desc->range : NOISE_DEFAULT_RANGE;
     float smoothing = desc->smoothing > 0 ? desc->smoothing : NOISE_DEFAULT_SMOOTHING;
 
-    /* amplitude[j]: offset half-width for a point whose nearest set
-       neighbour is 2^j .. 2^(j+1)-1 elements away. */
-    int top_octave = 0;
-    for (int axis = 0; axis < dims; axis++)
-        if (grid.span[axis] >= 2) {
-            int octave = noise_octave(noise_split(grid.span[axis]));
-            if (octave > top_octave)
-                top_octave = octave;
-        }
     float amplitude[NOISE_MAX_OCTAVES];
-    amplitude[top_octave] = range / smoothing;
-    for (int octave = top_octave; octave > 0; octave--)
-        amplitude[octave - 1] = amplitude[octave] / smoothing;
+    noise_amplitudes(&grid, range, smoothing, amplitude);
 
     rng_state rng;
     rng_seed(&rng, desc->seed);
@@ -165,19 +197,11 @@ static void noise_fill(const noise_desc *desc, float *out, noise_trace_fn trace,
                     if (width < 2)
                         continue;
                     splitting |= 1u << axis;
-                    mid[axis] = lo[axis] + noise_split(width);
-                    int below = mid[axis] - lo[axis], above = hi[axis] - mid[axis];
-                    if (desc->weights == NOISE_WEIGHTS_THESIS && below != above) {
-                        /* Interval of width + 1 elements (see noise.h). */
-                        weight_below[axis] = (float)above / (float)(width + 1);
-                        weight_above[axis] = (float)(below + 1) / (float)(width + 1);
-                    } else if (desc->weights == NOISE_WEIGHTS_THESIS) {
-                        weight_below[axis] = weight_above[axis] = 0.5f;
-                    } else {
-                        weight_below[axis] = 1.0f / (float)below;
-                        weight_above[axis] = 1.0f / (float)above;
-                    }
-                    octave[axis] = noise_octave(below < above ? below : above);
+                    noise_cut cut = noise_cut_of(width, desc->weights);
+                    mid[axis] = lo[axis] + cut.below;
+                    weight_below[axis] = cut.weight_below;
+                    weight_above[axis] = cut.weight_above;
+                    octave[axis] = cut.octave;
                 }
                 axes_split |= splitting;
 
@@ -234,10 +258,179 @@ static void noise_fill(const noise_desc *desc, float *out, noise_trace_fn trace,
     }
 }
 
+
+/* ------------------------------------------------------------ 2-D and 3-D
+
+   The same refinement in the same order, with the same float operations
+   in the same order, so the arrays are bit for bit noise_fill's; only the
+   bookkeeping is cheaper. At a depth an axis' intervals are a few runs of
+   equal width (the regular power-of-two parts, then the uneven rest, then
+   a non-wrapping axis' zero-width far end), listed once per depth instead
+   of walked per block; how a run's intervals split is worked out once per
+   run; the midway sets of each phase are a fixed list. A 2-D grid is a
+   3-D one whose third axis is one element long: that axis never splits,
+   so no point or draw is added. */
+
+#define NOISE_FAST_DIMS 3
+/* Runs of an axis at one depth: one per level of the uneven spine, the
+   rest and the far end. */
+#define NOISE_MAX_RUNS (NOISE_MAX_OCTAVES + 2)
+
+typedef struct noise_run {
+    int lo, count, width;  /* count intervals of `width` from lo; width 0: the far end */
+    bool splits;
+    noise_cut cut;
+} noise_run;
+
+/* The runs of an axis at `depth`, as noise_interval_end walks them. */
+static int noise_runs(int span, int size, int depth, noise_weights weights, noise_run *runs)
+{
+    int count = 0, lo = 0, hi = span;
+    bool dyadic = false;
+    while (depth > 0 && hi - lo >= 2) {
+        int width = hi - lo, split = noise_split(width);
+        if (width == 2 * split) {
+            int step = noise_dyadic_width(width, depth);
+            runs[count++] = (noise_run){.lo = lo, .count = width / step, .width = step};
+            dyadic = true;
+            break;
+        }
+        depth--;
+        int step = noise_dyadic_width(split, depth);
+        runs[count++] = (noise_run){.lo = lo, .count = split / step, .width = step};
+        lo += split;
+    }
+    if (!dyadic)
+        runs[count++] = (noise_run){.lo = lo, .count = 1, .width = hi - lo};
+    if (span < size && span > 0)
+        runs[count++] = (noise_run){.lo = span, .count = 1, .width = 0};
+    for (int i = 0; i < count; i++) {
+        runs[i].splits = runs[i].width >= 2;
+        if (runs[i].splits)
+            runs[i].cut = noise_cut_of(runs[i].width, weights);
+    }
+    return count;
+}
+
+/* One interval of one axis in the block being refined. */
+typedef struct noise_span {
+    int lo, mid, high;     /* high: the next copy's element 0 on a wrapping axis' last interval */
+    const noise_cut *cut;  /* 0 when it does not split */
+} noise_span;
+
+static inline noise_span noise_span_at(const noise_run *run, int i, int size)
+{
+    int lo = run->lo + i * run->width, hi = lo + run->width;
+    if (!run->splits)
+        return (noise_span){lo, lo, hi, 0};
+    return (noise_span){lo, lo + run->cut.below, hi == size ? 0 : hi, &run->cut};
+}
+
+/* Sets the point midway on the axes of `midway` and at the block's low
+   end on the others, exactly as noise_fill does. */
+static inline void noise_set_point(float *out, unsigned midway, const noise_span *span, const ptrdiff_t *stride,
+                                   const float *amplitude, rng_state *rng)
+{
+    ptrdiff_t at = 0;
+    for (int axis = 0; axis < NOISE_FAST_DIMS; axis++)
+        at += (midway >> axis & 1 ? span[axis].mid : span[axis].lo) * stride[axis];
+    float sum = 0.0f, weight = 0.0f;
+    int nearest = NOISE_MAX_OCTAVES;
+    for (int axis = 0; axis < NOISE_FAST_DIMS; axis++) {
+        if (!(midway >> axis & 1))
+            continue;
+        const noise_cut *cut = span[axis].cut;
+        sum += out[at + (span[axis].lo - span[axis].mid) * stride[axis]] * cut->weight_below +
+               out[at + (span[axis].high - span[axis].mid) * stride[axis]] * cut->weight_above;
+        weight += cut->weight_below + cut->weight_above;
+        if (cut->octave < nearest)
+            nearest = cut->octave;
+    }
+    float half_width = amplitude[nearest];
+    out[at] = sum / weight + rng_float(rng, -half_width, half_width);
+}
+
+static void noise_fill_fast(const noise_desc *desc, const noise_grid *grid, float *out)
+{
+    /* The midway sets of each phase, in noise_fill's order (ascending). */
+    static const unsigned phase_sets[NOISE_FAST_DIMS + 1][3] = {{0}, {1, 2, 4}, {3, 5, 6}, {7}};
+    static const int phase_set_count[NOISE_FAST_DIMS + 1] = {1, 3, 3, 1};
+    float range = desc->range > 0 ? desc->range : NOISE_DEFAULT_RANGE;
+    float smoothing = desc->smoothing > 0 ? desc->smoothing : NOISE_DEFAULT_SMOOTHING;
+    float amplitude[NOISE_MAX_OCTAVES];
+    noise_amplitudes(grid, range, smoothing, amplitude);
+    rng_state rng;
+    rng_seed(&rng, desc->seed);
+
+    /* The depth-0 blocks' corners (phase 0): every run start at depth 0. */
+    noise_run runs[NOISE_FAST_DIMS][NOISE_MAX_RUNS];
+    int run_count[NOISE_FAST_DIMS];
+    for (int axis = 0; axis < NOISE_FAST_DIMS; axis++)
+        run_count[axis] = noise_runs(grid->span[axis], grid->size[axis], 0, desc->weights, runs[axis]);
+    for (int z = 0; z < run_count[2]; z++)
+        for (int y = 0; y < run_count[1]; y++)
+            for (int x = 0; x < run_count[0]; x++) {
+                ptrdiff_t at = runs[0][x].lo + runs[1][y].lo * grid->stride[1] + runs[2][z].lo * grid->stride[2];
+                out[at] = 0.0f + rng_float(&rng, -range, range);
+            }
+
+    for (int depth = 0;; depth++) {
+        bool any_split = false;
+        for (int axis = 0; axis < NOISE_FAST_DIMS; axis++) {
+            run_count[axis] = noise_runs(grid->span[axis], grid->size[axis], depth, desc->weights, runs[axis]);
+            for (int r = 0; r < run_count[axis]; r++)
+                any_split |= runs[axis][r].splits;
+        }
+        if (!any_split)
+            break;
+        for (int phase = 1; phase <= grid->dims; phase++) {
+            noise_span span[NOISE_FAST_DIMS];
+            for (int rz = 0; rz < run_count[2]; rz++)
+                for (int iz = 0; iz < runs[2][rz].count; iz++) {
+                    span[2] = noise_span_at(&runs[2][rz], iz, grid->size[2]);
+                    for (int ry = 0; ry < run_count[1]; ry++)
+                        for (int iy = 0; iy < runs[1][ry].count; iy++) {
+                            span[1] = noise_span_at(&runs[1][ry], iy, grid->size[1]);
+                            for (int rx = 0; rx < run_count[0]; rx++)
+                                for (int ix = 0; ix < runs[0][rx].count; ix++) {
+                                    span[0] = noise_span_at(&runs[0][rx], ix, grid->size[0]);
+                                    unsigned splitting = (span[0].cut ? 1u : 0) | (span[1].cut ? 2u : 0) |
+                                                         (span[2].cut ? 4u : 0);
+                                    for (int set = 0; set < phase_set_count[phase]; set++) {
+                                        unsigned midway = phase_sets[phase][set];
+                                        if (!(midway & ~splitting))
+                                            noise_set_point(out, midway, span, grid->stride, amplitude, &rng);
+                                    }
+                                }
+                        }
+                }
+        }
+    }
+}
+
 void noise_generate(const noise_desc *desc, float *out)
+{
+    noise_grid grid;
+    noise_resolve(desc, &grid);
+    if (grid.dims != 2 && grid.dims != 3) {
+        noise_fill(desc, out, 0, 0);
+        return;
+    }
+    /* A 2-D grid gets a third axis one element long. */
+    if (grid.dims == 2) {
+        grid.size[2] = 1;
+        grid.span[2] = 0;
+        grid.stride[2] = grid.stride[1] * grid.size[1];
+    }
+    noise_fill_fast(desc, &grid, out);
+}
+
+#if MM_DEV
+void noise_generate_nd(const noise_desc *desc, float *out)
 {
     noise_fill(desc, out, 0, 0);
 }
+#endif
 
 #if MM_DEV
 void noise_generate_traced(const noise_desc *desc, float *out, noise_trace_fn trace, void *user)

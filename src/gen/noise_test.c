@@ -151,6 +151,50 @@ static void noise_fills_odd_shapes_in_2d_3d_and_4d(void **state)
         }
 }
 
+/* The 2-D and 3-D paths of noise_generate against the general N-D
+   refinement: every shape, wrap setting, seed and weighting must give the
+   same floats, bit for bit (memcmp, not a tolerance). */
+static void noise_2d_and_3d_paths_match_the_general_one_bit_for_bit(void **state)
+{
+    static const int shapes[][NOISE_MAX_DIMS] = {
+        { 2, 2 },      { 5, 4 },     { 1, 7 },     { 7, 1 },      { 16, 16 },   { 17, 33 },  { 100, 3 },
+        { 257, 65 },   { 1000, 3 },  { 64, 48 },   { 4, 4, 4 },   { 7, 3, 5 },  { 9, 1, 2 }, { 1, 1, 1 },
+        { 16, 17, 5 }, { 33, 6, 12 }, { 64, 64, 8 }, { 1, 30, 30 },
+    };
+    for (size_t s = 0; s < sizeof shapes / sizeof shapes[0]; s++) {
+        noise_desc desc = { .range = 0 };
+        memcpy(desc.size, shapes[s], sizeof desc.size);
+        size_t count = noise_count(&desc);
+        /* Guards on both sides catch a write out of bounds. */
+        float *guarded = malloc((count + 2 * GUARD_ELEMENTS) * sizeof *guarded);
+        float *fast = guarded + GUARD_ELEMENTS, *general = malloc(count * sizeof *general);
+        assert_non_null(guarded);
+        assert_non_null(general);
+        for (size_t i = 0; i < count + 2 * GUARD_ELEMENTS; i++)
+            guarded[i] = NAN;
+        for (unsigned wrap_mask = 0; wrap_mask < 8; wrap_mask++)
+            for (int variant = 0; variant < 4; variant++) {
+                for (int axis = 0; axis < 3; axis++)
+                    desc.wrap[axis] = wrap_mask >> axis & 1;
+                desc.seed = (uint64_t)(s * 977 + wrap_mask * 13 + (unsigned)variant);
+                desc.weights = variant & 1 ? NOISE_WEIGHTS_THESIS : NOISE_WEIGHTS_DISTANCE;
+                desc.smoothing = variant & 2 ? 1.6f : 0.0f;
+                desc.range = variant & 2 ? 3.5f : 0.0f;
+                noise_generate(&desc, fast);
+                noise_generate_nd(&desc, general);
+                if (memcmp(fast, general, count * sizeof *fast) != 0)
+                    fail_msg("shape %zu (%dx%dx%d) wrap %u variant %d differs", s, shapes[s][0], shapes[s][1],
+                             shapes[s][2], wrap_mask, variant);
+            }
+        for (size_t i = 0; i < GUARD_ELEMENTS; i++) {
+            assert_true(isnan(guarded[i]));
+            assert_true(isnan(fast[count + i]));
+        }
+        free(guarded);
+        free(general);
+    }
+}
+
 /* Mean |difference| across the x edge (last column to first) divided by
    the mean |difference| between x neighbours inside, over many seeds. */
 static double edge_to_inner_ratio(int width, int height, bool wrap)
@@ -421,6 +465,7 @@ int main(void)
         cmocka_unit_test(noise_count_applies_defaults),
         cmocka_unit_test(noise_fills_every_1d_size_from_1_to_70),
         cmocka_unit_test(noise_fills_odd_shapes_in_2d_3d_and_4d),
+        cmocka_unit_test(noise_2d_and_3d_paths_match_the_general_one_bit_for_bit),
         cmocka_unit_test(noise_tiles_seamlessly),
         cmocka_unit_test(noise_larger_smoothing_is_smoother),
         cmocka_unit_test(noise_range_scales_the_values),
