@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "app/soundtrack.h"
@@ -101,29 +102,55 @@ int capture_run(const capture_desc *desc)
     int status = 1;
     static still_session session;
     sys_process *ffmpeg = 0;
+    size_t frame_bytes = (size_t)desc->width * (size_t)desc->height * 4;
+    uint8_t *staging = 0;
 
     if (write_audio(audio_path, first_audio, audio_frames) != 0) {
         capture_fail("cannot write the soundtrack next to", desc->path);
     } else if (!still_open(&session, desc->width, desc->height)) {
     } else if (!(ffmpeg = spawn_ffmpeg(desc, audio_path, part_path))) {
         capture_fail("cannot start ffmpeg", strerror(errno));
+    } else if (!(staging = malloc(2 * frame_bytes))) {
+        capture_fail("out of memory for", desc->path);
+        sys_process_finish(ffmpeg, true);
     } else {
-        double started = seconds_now(), shown = 0;
+        /* Rendering and encoding overlap: frame k is handed to a writer
+         * thread that feeds ffmpeg while frame k+1 renders; the two
+         * staging buffers take turns. */
+        double started = seconds_now(), shown = 0, drawing = 0, reading = 0, waiting = 0;
         int64_t k = 0;
         for (; k < frames && !sys_interrupted(); k++) {
             /* Exact film time of frame k, in whole microseconds as --still
              * rounds it. */
             int64_t t_us = desc->from_us + (int64_t)((double)k * 1e6 / desc->fps + 0.5);
+            double at = seconds_now();
             still_draw(&session, t_us, -1);
-            if (!sys_process_write(ffmpeg, still_read(&session), (size_t)desc->width * desc->height * 4))
+            double drawn = seconds_now();
+            uint8_t *frame = staging + (size_t)(k & 1) * frame_bytes;
+            memcpy(frame, still_read(&session), frame_bytes);
+            double read = seconds_now();
+            bool handed = sys_process_write_async(ffmpeg, frame, frame_bytes);
+            drawing += drawn - at;
+            reading += read - drawn;
+            waiting += seconds_now() - read;
+            if (!handed)
                 break;
             if (seconds_now() - shown > CAPTURE_PROGRESS_INTERVAL_S) {
                 show_progress(k + 1, frames, started, 0);
                 shown = seconds_now();
             }
         }
+        double flushing = seconds_now();
+        if (!sys_process_flush(ffmpeg) && k == frames)
+            k--;
+        waiting += seconds_now() - flushing;
         int ffmpeg_status = sys_process_finish(ffmpeg, sys_interrupted() || k < frames);
         show_progress(k, frames, started, 1);
+        /* Where the time went: the renderer, the read-back, and the wait
+         * for ffmpeg to take the previous frame (encoding slower than
+         * rendering shows here). */
+        fprintf(stderr, "capture: %.1f s drawing, %.1f s reading back, %.1f s waiting for ffmpeg\n", drawing,
+                reading, waiting);
         if (sys_interrupted()) {
             status = 128 + sys_interrupted();
             fprintf(stderr, MM_ERROR_PREFIX "capture interrupted; nothing written to %s\n", desc->path);
@@ -135,6 +162,7 @@ int capture_run(const capture_desc *desc)
             status = 0;
         }
     }
+    free(staging);
     if (status != 0)
         sys_file_remove(part_path);
     sys_file_remove(audio_path);

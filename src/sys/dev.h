@@ -11,7 +11,7 @@
  *     if (!sys_file_publish(f)) ...                 // renamed, or removed
  *
  *     sys_process *ffmpeg = sys_process_start(argv);   // its stdin is ours
- *     sys_process_write(ffmpeg, pixels, size);
+ *     sys_process_write(ffmpeg, pixels, size);    // or _async, double-buffered
  *     int status = sys_process_finish(ffmpeg, false);  // its exit status
  */
 #ifndef MM_SYS_DEV_H
@@ -50,6 +50,13 @@ bool sys_program_on_path(const char *program);
 sys_process *sys_process_start(char *const argv[]);
 /* False when the child stopped reading (or we were interrupted). */
 bool sys_process_write(sys_process *process, const void *bytes, size_t size);
+/* The same on a writer thread, so the caller can make the next buffer
+ * while the child reads this one: returns once the previous buffer is
+ * written (false if that failed), and `bytes` must stay untouched until
+ * the next call or sys_process_flush returns. */
+bool sys_process_write_async(sys_process *process, const void *bytes, size_t size);
+/* Waits for the last asynchronous write; false if one failed. */
+bool sys_process_flush(sys_process *process);
 /* Closes the pipe (terminating the child first when `abort`) and waits:
  * the child's exit status, or -1 when it did not exit normally. */
 int sys_process_finish(sys_process *process, bool abort);

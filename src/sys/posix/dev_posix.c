@@ -6,6 +6,7 @@
 #if MM_DEV
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
 #include <stdio.h>
@@ -119,9 +120,17 @@ int sys_interrupted(void)
 
 /* ------------------------------------------------------------ processes */
 
+/* The writer thread takes one buffer at a time from `pending`; the
+ * caller waits only while the previous one is still being written. */
 struct sys_process {
     pid_t pid;
     int input;
+    bool writer_started, busy, closing, failed;
+    const void *pending;
+    size_t pending_size;
+    pthread_t writer;
+    pthread_mutex_t lock;
+    pthread_cond_t changed;
 };
 
 /* As posix_spawnp would find it. */
@@ -159,7 +168,9 @@ sys_process *sys_process_start(char *const argv[])
         errno = error;
         return 0;
     }
-    *process = (sys_process){pid, fds[1]};
+    *process = (sys_process){.pid = pid, .input = fds[1]};
+    pthread_mutex_init(&process->lock, 0);
+    pthread_cond_init(&process->changed, 0);
     return process;
 }
 
@@ -178,11 +189,78 @@ bool sys_process_write(sys_process *process, const void *bytes, size_t size)
     return true;
 }
 
+static void *sys_process_writer(void *context)
+{
+    sys_process *process = context;
+    pthread_mutex_lock(&process->lock);
+    for (;;) {
+        while (!process->busy && !process->closing)
+            pthread_cond_wait(&process->changed, &process->lock);
+        if (!process->busy)
+            break;
+        const void *bytes = process->pending;
+        size_t size = process->pending_size;
+        pthread_mutex_unlock(&process->lock);
+        bool written = sys_process_write(process, bytes, size);
+        pthread_mutex_lock(&process->lock);
+        process->failed |= !written;
+        process->busy = false;
+        pthread_cond_broadcast(&process->changed);
+    }
+    pthread_mutex_unlock(&process->lock);
+    return 0;
+}
+
+/* Waits until the writer holds no buffer; false if a write failed. */
+static bool sys_process_idle(sys_process *process)
+{
+    pthread_mutex_lock(&process->lock);
+    while (process->busy)
+        pthread_cond_wait(&process->changed, &process->lock);
+    bool ok = !process->failed;
+    pthread_mutex_unlock(&process->lock);
+    return ok;
+}
+
+bool sys_process_write_async(sys_process *process, const void *bytes, size_t size)
+{
+    if (!process->writer_started) {
+        if (pthread_create(&process->writer, 0, sys_process_writer, process) != 0)
+            return sys_process_write(process, bytes, size);
+        process->writer_started = true;
+    }
+    if (!sys_process_idle(process))
+        return false;
+    pthread_mutex_lock(&process->lock);
+    process->pending = bytes;
+    process->pending_size = size;
+    process->busy = true;
+    pthread_cond_broadcast(&process->changed);
+    pthread_mutex_unlock(&process->lock);
+    return true;
+}
+
+bool sys_process_flush(sys_process *process)
+{
+    return !process->writer_started || sys_process_idle(process);
+}
+
 int sys_process_finish(sys_process *process, bool abort)
 {
-    close(process->input);
+    /* A writer blocked on a child that stopped reading ends when the
+     * child does. */
     if (abort)
         kill(process->pid, SIGTERM);
+    if (process->writer_started) {
+        pthread_mutex_lock(&process->lock);
+        process->closing = true;
+        pthread_cond_broadcast(&process->changed);
+        pthread_mutex_unlock(&process->lock);
+        pthread_join(process->writer, 0);
+    }
+    pthread_mutex_destroy(&process->lock);
+    pthread_cond_destroy(&process->changed);
+    close(process->input);
     int status = 0;
     while (waitpid(process->pid, &status, 0) < 0 && errno == EINTR) {
     }
