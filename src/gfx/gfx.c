@@ -96,6 +96,19 @@ void gfx_mesh_draw(const gfx_mesh *mesh)
     glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, 0);
 }
 
+void gfx_mesh_draw_runs(const gfx_mesh *mesh, const int *firsts, const int *index_counts, int count)
+{
+    enum { GFX_RUNS_AT_ONCE = 64 };
+    const void *offsets[GFX_RUNS_AT_ONCE];
+    glBindVertexArray(mesh->vertex_array);
+    for (int done = 0; done < count; done += GFX_RUNS_AT_ONCE) {
+        int n = count - done < GFX_RUNS_AT_ONCE ? count - done : GFX_RUNS_AT_ONCE;
+        for (int r = 0; r < n; r++)
+            offsets[r] = (const void *)(sizeof(uint32_t) * (size_t)firsts[done + r]);
+        glMultiDrawElements(GL_TRIANGLES, index_counts + done, GL_UNSIGNED_INT, offsets, n);
+    }
+}
+
 void gfx_mesh_free(gfx_mesh *mesh)
 {
     glDeleteBuffers(1, &mesh->vertex_buffer);

@@ -36,6 +36,9 @@ gfx_mesh gfx_mesh_from_geometry(const geometry *g);
  * the per-frame path for simulated meshes such as the flag. */
 void gfx_mesh_update_vertices(const gfx_mesh *mesh, const gfx_vertex *vertices, int vertex_count);
 void gfx_mesh_draw(const gfx_mesh *mesh);
+/* Draws `count` runs of the mesh's indices in one call: run r is
+ * index_counts[r] indices from index firsts[r]. */
+void gfx_mesh_draw_runs(const gfx_mesh *mesh, const int *firsts, const int *index_counts, int count);
 void gfx_mesh_free(gfx_mesh *mesh);
 
 /* The picture keeps MM_ASPECT_W:MM_ASPECT_H inside any framebuffer: the

@@ -302,6 +302,15 @@ void render_end(void)
 
 void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material *material)
 {
+    const int first = 0;
+    render_mesh_runs(mesh, &first, &mesh->index_count, 1, model, material);
+}
+
+void render_mesh_runs(const gfx_mesh *mesh, const int *firsts, const int *index_counts, int count, const mat4 *model,
+                      const render_material *material)
+{
+    if (count <= 0)
+        return;
     if (material->double_sided)
         glDisable(GL_CULL_FACE);
     else
@@ -310,7 +319,7 @@ void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material 
         if (material->no_shadow || material->transparent)
             return;
         glUniformMatrix4fv(render.depth_model, 1, GL_FALSE, model->m);
-        gfx_mesh_draw(mesh);
+        gfx_mesh_draw_runs(mesh, firsts, index_counts, count);
         return;
     }
     const render_lit_uniforms *u = &render.lit;
@@ -332,7 +341,7 @@ void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material 
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         glDepthMask(GL_FALSE);
     }
-    gfx_mesh_draw(mesh);
+    gfx_mesh_draw_runs(mesh, firsts, index_counts, count);
     if (blend) {
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);

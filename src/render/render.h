@@ -78,6 +78,10 @@ const render_frame *render_current_frame(void);
 mat4 render_view_projection(void);
 
 void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material *material);
+/* Only some runs of the mesh's indices (gfx_mesh_draw_runs): the parts of
+ * a large mesh that are in view. */
+void render_mesh_runs(const gfx_mesh *mesh, const int *firsts, const int *index_counts, int count, const mat4 *model,
+                      const render_material *material);
 
 /* Points: each starts with four floats, xyz position and w = size in
  * metres, `stride` bytes apart; one colour; drawn in the colour pass only,

@@ -1,6 +1,8 @@
 /* The winter mountains: see terrain.h for the manual. */
 #include "scene/terrain.h"
 
+#include <math.h>
+
 #include "gen/noise.h"
 
 #define TERRAIN_DEFAULT_CELLS 512
@@ -333,12 +335,55 @@ void terrain_build_geometry(const terrain *t, int stride, geometry *g)
             geometry_vertex_uv(g, vec3_make(x, t->height[i + (size_t)j * t->samples], z), normal, color,
                                x / t->desc.uv_scale_m, z / t->desc.uv_scale_m);
         }
-    for (int b = 0; b + 1 < side; b++)
-        for (int a = 0; a + 1 < side; a++) {
-            uint32_t v00 = first + (uint32_t)(a + b * side), v10 = v00 + 1;
-            uint32_t v01 = v00 + (uint32_t)side, v11 = v01 + 1;
-            /* (x, z) -> (x, z+1) -> (x+1, z) turns counter-clockwise seen from +y. */
-            geometry_triangle(g, v00, v01, v10);
-            geometry_triangle(g, v10, v01, v11);
+    int quads = side - 1;
+    for (int chunk_b = 0; chunk_b < quads; chunk_b += TERRAIN_CHUNK_QUADS)
+        for (int chunk_a = 0; chunk_a < quads; chunk_a += TERRAIN_CHUNK_QUADS)
+            for (int b = chunk_b; b < quads && b < chunk_b + TERRAIN_CHUNK_QUADS; b++)
+                for (int a = chunk_a; a < quads && a < chunk_a + TERRAIN_CHUNK_QUADS; a++) {
+                    uint32_t v00 = first + (uint32_t)(a + b * side), v10 = v00 + 1;
+                    uint32_t v01 = v00 + (uint32_t)side, v11 = v01 + 1;
+                    /* (x, z) -> (x, z+1) -> (x+1, z) turns counter-clockwise seen from +y. */
+                    geometry_triangle(g, v00, v01, v10);
+                    geometry_triangle(g, v10, v01, v11);
+                }
+}
+
+/* Mesh vertices per side for a stride (terrain_build_geometry). */
+static int terrain_mesh_side(const terrain *t, int stride)
+{
+    return (t->desc.cells + stride - 1) / stride + 1;
+}
+
+int terrain_chunk_count(const terrain *t, int stride)
+{
+    int per_side = (terrain_mesh_side(t, stride < 1 ? 1 : stride) - 1 + TERRAIN_CHUNK_QUADS - 1) / TERRAIN_CHUNK_QUADS;
+    return per_side * per_side;
+}
+
+void terrain_chunks(const terrain *t, int stride, terrain_chunk *chunks)
+{
+    if (stride < 1)
+        stride = 1;
+    int cells = t->desc.cells, quads = terrain_mesh_side(t, stride) - 1, index = 0;
+    for (int chunk_b = 0; chunk_b < quads; chunk_b += TERRAIN_CHUNK_QUADS)
+        for (int chunk_a = 0; chunk_a < quads; chunk_a += TERRAIN_CHUNK_QUADS) {
+            int end_a = chunk_a + TERRAIN_CHUNK_QUADS < quads ? chunk_a + TERRAIN_CHUNK_QUADS : quads;
+            int end_b = chunk_b + TERRAIN_CHUNK_QUADS < quads ? chunk_b + TERRAIN_CHUNK_QUADS : quads;
+            terrain_chunk *c = chunks++;
+            c->first_index = index;
+            c->index_count = 6 * (end_a - chunk_a) * (end_b - chunk_b);
+            index += c->index_count;
+            float low = INFINITY, high = -INFINITY;
+            for (int b = chunk_b; b <= end_b; b++)
+                for (int a = chunk_a; a <= end_a; a++) {
+                    int i = a * stride < cells ? a * stride : cells, j = b * stride < cells ? b * stride : cells;
+                    float y = t->height[i + (size_t)j * t->samples];
+                    low = y < low ? y : low;
+                    high = y > high ? y : high;
+                }
+            int i0 = chunk_a * stride, j0 = chunk_b * stride;
+            int i1 = end_a * stride < cells ? end_a * stride : cells, j1 = end_b * stride < cells ? end_b * stride : cells;
+            c->min = vec3_make(-t->half_size_m + (float)i0 * t->cell_m, low, -t->half_size_m + (float)j0 * t->cell_m);
+            c->max = vec3_make(-t->half_size_m + (float)i1 * t->cell_m, high, -t->half_size_m + (float)j1 * t->cell_m);
         }
 }

@@ -156,7 +156,23 @@ void terrain_ground_path(const terrain *t, const vec3 *path, int count, float ab
 
 /* A grid mesh of every stride-th sample (stride >= 1; 0 means 1); see the
    vertex encoding above. Vertices: (cells / stride + 1)^2, triangles twice
-   the number of quads. */
+   the number of quads. The triangles come in square chunks of
+   TERRAIN_CHUNK_QUADS x TERRAIN_CHUNK_QUADS quads (fewer at the far
+   edges), chunk by chunk along x, then z, so a renderer can draw only the
+   chunks in view; the chunks share their edge vertices, so no crack opens
+   between a chunk drawn and its neighbour. */
+#define TERRAIN_CHUNK_QUADS 16
 void terrain_build_geometry(const terrain *t, int stride, geometry *g);
+
+/* One chunk of that mesh: its run of indices and its box in metres. */
+typedef struct terrain_chunk {
+    int first_index, index_count;
+    vec3 min, max;
+} terrain_chunk;
+
+/* The chunks of terrain_build_geometry(t, stride) in mesh order; writes
+   terrain_chunk_count(t, stride) of them. */
+int terrain_chunk_count(const terrain *t, int stride);
+void terrain_chunks(const terrain *t, int stride, terrain_chunk *chunks);
 
 #endif

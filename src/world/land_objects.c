@@ -17,6 +17,8 @@
 #define GRASS_TUFTS 1500
 #define GRASS_RADIUS_M 25.0f
 #define GRASS_SEED 99
+/* How far a tuft's blades reach from its spot, each way: its box in view. */
+#define GRASS_TUFT_REACH_M vec3_make(0.6f, 0.6f, 0.6f)
 #define LAND_HALF_M 800.0f          /* the terrain spans 1536 m; its box, with margin */
 
 /* Bushes: distinct shrubs from seeds, placed around the clearing. */
@@ -34,9 +36,47 @@
 
 /* ------------------------------------------------------------ land */
 
+/* The terrain mesh's chunks (terrain.h), kept from the build so a pass
+ * draws only those in its view: the camera's, or the sun's shadow map. */
+#define TERRAIN_MAX_CHUNKS 1024
+static terrain_chunk terrain_mesh_chunks[TERRAIN_MAX_CHUNKS];
+static int terrain_mesh_chunk_count;
+
 static void build_terrain(geometry *g)
 {
-    terrain_build_geometry(&stage_land_get()->ground, TERRAIN_MESH_STRIDE, g);
+    const terrain *ground = &stage_land_get()->ground;
+    terrain_build_geometry(ground, TERRAIN_MESH_STRIDE, g);
+    int count = terrain_chunk_count(ground, TERRAIN_MESH_STRIDE);
+    /* Too many chunks: the mesh is drawn whole. */
+    terrain_mesh_chunk_count = count <= TERRAIN_MAX_CHUNKS ? count : 0;
+    if (terrain_mesh_chunk_count)
+        terrain_chunks(ground, TERRAIN_MESH_STRIDE, terrain_mesh_chunks);
+}
+
+/* Draws the chunks in the pass' view, neighbouring runs joined. The
+ * terrain's model stays at the origin, so the chunks' boxes are world
+ * boxes. */
+static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, const render_material *material,
+                                 const scene_view *view)
+{
+    if (!terrain_mesh_chunk_count) {
+        render_mesh(mesh, placement, material);
+        return;
+    }
+    static int firsts[TERRAIN_MAX_CHUNKS], counts[TERRAIN_MAX_CHUNKS];
+    int runs = 0;
+    for (int i = 0; i < terrain_mesh_chunk_count; i++) {
+        const terrain_chunk *c = &terrain_mesh_chunks[i];
+        if (!model_bounds_visible((model_bounds){c->min, c->max}, &view->view_projection))
+            continue;
+        if (runs && firsts[runs - 1] + counts[runs - 1] == c->first_index) {
+            counts[runs - 1] += c->index_count;
+        } else {
+            firsts[runs] = c->first_index;
+            counts[runs++] = c->index_count;
+        }
+    }
+    render_mesh_runs(mesh, firsts, counts, runs, placement, material);
 }
 
 static void terrain_draw(const model *m, const scene_view *view, const model_frame *frame)
@@ -50,7 +90,7 @@ static void terrain_draw(const model *m, const scene_view *view, const model_fra
         .detail_terrain = true,
     };
     mat4 placement = model_matrix(m);
-    render_mesh(&gpu->meshes[FILM_OBJECT_TERRAIN], &placement, &material);
+    terrain_draw_visible(&gpu->meshes[FILM_OBJECT_TERRAIN], &placement, &material, view);
 }
 
 static const model_class terrain_class = {"terrain", 0, 0, terrain_draw, 0};
@@ -94,12 +134,28 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
 {
     /* Blades a few centimetres wide cast shadows no one would see. */
     const render_material frozen = {.tint = {1, 1, 1, 1}, .double_sided = true, .no_shadow = true};
+    if (render_current_pass() != RENDER_PASS_COLOR)
+        return;
+    /* Only the tufts in view, neighbouring runs of the mesh joined. The
+     * field's model stays at the origin: spots are world points. */
+    static int firsts[GRASS_TUFTS], counts[GRASS_TUFTS];
+    const int tuft_indices = 3 * GRASS_TRIANGLES_PER_TUFT;
+    int runs = 0;
+    for (int i = 0; i < grass_spot_count; i++) {
+        vec3 at = grass_spots[i];
+        model_bounds box = {vec3_sub(at, GRASS_TUFT_REACH_M), vec3_add(at, GRASS_TUFT_REACH_M)};
+        if (!model_bounds_visible(box, &view->view_projection))
+            continue;
+        world_census_count(&world_census.grass_tufts, at, view);
+        if (runs && firsts[runs - 1] + counts[runs - 1] == i * tuft_indices) {
+            counts[runs - 1] += tuft_indices;
+        } else {
+            firsts[runs] = i * tuft_indices;
+            counts[runs++] = tuft_indices;
+        }
+    }
     mat4 placement = model_matrix(m);
-    render_mesh(&frame->gpu->meshes[FILM_OBJECT_GRASS], &placement, &frozen);
-#if MM_DEV
-    for (int i = 0; i < grass_spot_count; i++)
-        world_census_count(&world_census.grass_tufts, grass_spots[i], view);
-#endif
+    render_mesh_runs(&frame->gpu->meshes[FILM_OBJECT_GRASS], firsts, counts, runs, &placement, &frozen);
 }
 
 static const model_class grass_class = {"grass", 0, 0, grass_draw, 0};
