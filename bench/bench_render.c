@@ -28,9 +28,20 @@ static int compare_doubles(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* The median frame time in ms, and what the last frame drew. */
+/* CPU seconds of the whole process (every llvmpipe thread): on a shared
+ * machine the work a frame costs, where wall time also counts the wait
+ * for a core. */
+static double cpu_seconds_now(void)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return (double)now.tv_sec + (double)now.tv_nsec * 1e-9;
+}
+
+/* The median frame time in ms (wall clock, and CPU in *cpu_ms), and what
+ * the last frame drew. */
 static double frame_ms(const film_gpu *gpu, film_world *world, double film_seconds, int width, int height,
-                       int frames, film_census *census)
+                       int frames, film_census *census, double *cpu_ms)
 {
     gfx_target target;
     if (!gfx_target_create(&target, width, height))
@@ -40,17 +51,20 @@ static double frame_ms(const film_gpu *gpu, film_world *world, double film_secon
     for (int i = 0; i < WARMUP_FRAMES; i++)
         frame_draw(gpu, world, t_us, width, height);
     glFinish();
-    double times[TIMED_FRAMES];
+    double times[TIMED_FRAMES], cpu[TIMED_FRAMES];
     for (int i = 0; i < frames; i++) {
         film_census_take();
-        double start = bench_seconds_now();
+        double start = bench_seconds_now(), cpu_start = cpu_seconds_now();
         frame_draw(gpu, world, t_us, width, height);
         glFinish();
         times[i] = bench_seconds_now() - start;
+        cpu[i] = cpu_seconds_now() - cpu_start;
         *census = film_census_take();
     }
     gfx_target_free(&target);
     qsort(times, (size_t)frames, sizeof times[0], compare_doubles);
+    qsort(cpu, (size_t)frames, sizeof cpu[0], compare_doubles);
+    *cpu_ms = cpu[frames / 2] * 1e3;
     return times[frames / 2] * 1e3;
 }
 
@@ -95,14 +109,16 @@ int main(void)
     int shots = shot_middles(middles);
     printf("\nframe time, median of %d, at the middle of every shot; drawn in view within %.0f m\n", frames,
            FILM_CENSUS_RADIUS_M);
-    printf("%8s  %-13s %12s %12s %7s %7s %7s\n", "film s", "beat", "640x360 ms", "1280x720 ms", "tufts",
-           "bushes", "flakes");
+    printf("%8s  %-13s %12s %8s %12s %8s %7s %7s %7s\n", "film s", "beat", "640x360 ms", "CPU ms", "1280x720 ms",
+           "CPU ms", "tufts", "bushes", "flakes");
     for (int i = 0; i < shots; i++) {
         film_census census;
-        double small = frame_ms(&gpu, &world, middles[i], 640, 360, frames, &census);
-        double large = frame_ms(&gpu, &world, middles[i], 1280, 720, frames, &census);
+        double small_cpu, large_cpu;
+        double small = frame_ms(&gpu, &world, middles[i], 640, 360, frames, &census, &small_cpu);
+        double large = frame_ms(&gpu, &world, middles[i], 1280, 720, frames, &census, &large_cpu);
         int beat = story_beat_at((float)middles[i]);
-        printf("%8.2f  %-13s %12.2f %12.2f", middles[i], story_beats[beat].id, small, large);
+        printf("%8.2f  %-13s %12.2f %8.1f %12.2f %8.1f", middles[i], story_beats[beat].id, small, small_cpu, large,
+               large_cpu);
         if (beat <= BEAT_MEMORY)
             printf(" %7d %7d %7d", census.grass_tufts, census.bushes, census.snowflakes);
         printf("\n");
