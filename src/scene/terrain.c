@@ -312,6 +312,19 @@ void terrain_ground_path(const terrain *t, const vec3 *path, int count, float ab
 
 /* ------------------------------------------------------------ mesh */
 
+/* Mesh vertices per side for a stride (terrain_build_geometry). */
+static int terrain_mesh_side(const terrain *t, int stride)
+{
+    return (t->desc.cells + stride - 1) / stride + 1;
+}
+
+/* The heightmap sample of mesh vertex `a` along an axis: every stride-th,
+   the last one clamped to the map's edge. */
+static int terrain_mesh_sample(int a, int stride, int cells)
+{
+    return a * stride < cells ? a * stride : cells;
+}
+
 void terrain_build_geometry(const terrain *t, int stride, geometry *g)
 {
     if (stride < 1)
@@ -319,11 +332,11 @@ void terrain_build_geometry(const terrain *t, int stride, geometry *g)
     int cells = t->desc.cells;
     /* Every stride-th sample, plus the last one when stride does not
        divide the cell count, so the mesh always covers the whole map. */
-    int side = (cells + stride - 1) / stride + 1;
+    int side = terrain_mesh_side(t, stride);
     uint32_t first = (uint32_t)g->vertex_count;
     for (int b = 0; b < side; b++)
         for (int a = 0; a < side; a++) {
-            int i = a * stride < cells ? a * stride : cells, j = b * stride < cells ? b * stride : cells;
+            int i = terrain_mesh_sample(a, stride, cells), j = terrain_mesh_sample(b, stride, cells);
             float x = -t->half_size_m + (float)i * t->cell_m, z = -t->half_size_m + (float)j * t->cell_m;
             float dx, dz;
             terrain_sample_gradient(t, t->height, i, j, stride, &dx, &dz);
@@ -348,12 +361,6 @@ void terrain_build_geometry(const terrain *t, int stride, geometry *g)
                 }
 }
 
-/* Mesh vertices per side for a stride (terrain_build_geometry). */
-static int terrain_mesh_side(const terrain *t, int stride)
-{
-    return (t->desc.cells + stride - 1) / stride + 1;
-}
-
 int terrain_chunk_count(const terrain *t, int stride)
 {
     int per_side = (terrain_mesh_side(t, stride < 1 ? 1 : stride) - 1 + TERRAIN_CHUNK_QUADS - 1) / TERRAIN_CHUNK_QUADS;
@@ -376,13 +383,13 @@ void terrain_chunks(const terrain *t, int stride, terrain_chunk *chunks)
             float low = INFINITY, high = -INFINITY;
             for (int b = chunk_b; b <= end_b; b++)
                 for (int a = chunk_a; a <= end_a; a++) {
-                    int i = a * stride < cells ? a * stride : cells, j = b * stride < cells ? b * stride : cells;
+                    int i = terrain_mesh_sample(a, stride, cells), j = terrain_mesh_sample(b, stride, cells);
                     float y = t->height[i + (size_t)j * t->samples];
                     low = y < low ? y : low;
                     high = y > high ? y : high;
                 }
             int i0 = chunk_a * stride, j0 = chunk_b * stride;
-            int i1 = end_a * stride < cells ? end_a * stride : cells, j1 = end_b * stride < cells ? end_b * stride : cells;
+            int i1 = terrain_mesh_sample(end_a, stride, cells), j1 = terrain_mesh_sample(end_b, stride, cells);
             c->min = vec3_make(-t->half_size_m + (float)i0 * t->cell_m, low, -t->half_size_m + (float)j0 * t->cell_m);
             c->max = vec3_make(-t->half_size_m + (float)i1 * t->cell_m, high, -t->half_size_m + (float)j1 * t->cell_m);
         }

@@ -324,6 +324,49 @@ static void mesh_covers_the_map_faces_up_and_colours_rock(void **state)
     free(g.buffer);
 }
 
+/* The chunks a renderer culls by: together they draw every triangle of
+   the mesh once, in mesh order, and each chunk's box holds every vertex
+   of its triangles, so culling by the box never hides a visible one. */
+static void chunks_cover_the_mesh_once_and_bound_their_triangles(void **state)
+{
+    /* Cell counts that do and do not divide into whole chunks. */
+    static const int cells[] = {2 * TERRAIN_CHUNK_QUADS, 2 * TERRAIN_CHUNK_QUADS + 6};
+    for (size_t c = 0; c < sizeof cells / sizeof cells[0]; c++) {
+        generated g = make_terrain((terrain_desc){.cells = cells[c], .seed = 5});
+        const terrain *t = &g.t;
+        for (int stride = 1; stride <= 2; stride++) {
+            geometry dry = geometry_make(0, 0, 0, 0);
+            terrain_build_geometry(t, stride, &dry);
+            gfx_vertex *vertices = malloc(sizeof *vertices * dry.vertex_count);
+            uint32_t *indices = malloc(sizeof *indices * dry.index_count);
+            geometry mesh = geometry_make(vertices, dry.vertex_count, indices, dry.index_count);
+            terrain_build_geometry(t, stride, &mesh);
+            int count = terrain_chunk_count(t, stride);
+            int per_side = (cells[c] / stride + TERRAIN_CHUNK_QUADS - 1) / TERRAIN_CHUNK_QUADS;
+            assert_int_equal(count, per_side * per_side);
+            terrain_chunk *chunks = malloc(sizeof *chunks * (size_t)count);
+            terrain_chunks(t, stride, chunks);
+            int next = 0;
+            for (int k = 0; k < count; k++) {
+                assert_int_equal(chunks[k].first_index, next);
+                assert_true(chunks[k].index_count > 0);
+                next += chunks[k].index_count;
+                for (int i = chunks[k].first_index; i < next; i++) {
+                    const float *p = vertices[indices[i]].position;
+                    assert_true(p[0] >= chunks[k].min.x && p[0] <= chunks[k].max.x);
+                    assert_true(p[1] >= chunks[k].min.y && p[1] <= chunks[k].max.y);
+                    assert_true(p[2] >= chunks[k].min.z && p[2] <= chunks[k].max.z);
+                }
+            }
+            assert_int_equal(next, mesh.index_count);
+            free(chunks);
+            free(vertices);
+            free(indices);
+        }
+        free(g.buffer);
+    }
+}
+
 static void ground_point_follows_the_ground_smoothly(void **state)
 {
     generated g = make_terrain((terrain_desc){.seed = SHIPPED_SEED});
@@ -373,6 +416,7 @@ int main(void)
         cmocka_unit_test(normals_point_up_and_match_finite_differences),
         cmocka_unit_test(rock_shows_on_steep_slopes_and_high_peaks_only),
         cmocka_unit_test(mesh_covers_the_map_faces_up_and_colours_rock),
+        cmocka_unit_test(chunks_cover_the_mesh_once_and_bound_their_triangles),
         cmocka_unit_test(ground_point_follows_the_ground_smoothly),
     };
     return cmocka_run_group_tests(tests, 0, 0);
