@@ -12,7 +12,6 @@
 #define MM_WORLD_FAMILY_H
 
 #include "render/render.h"
-#include "world/objects.h"
 #include "world/state.h"
 
 struct model_frame {

@@ -103,23 +103,6 @@ const char *film_object_name(int object)
     return film_objects[object].desc->kind->name;
 }
 
-film_census world_census;
-
-void world_census_count(int *counter, vec3 at, const scene_view *view)
-{
-    if (render_current_pass() != RENDER_PASS_COLOR || vec3_length(vec3_sub(at, view->camera)) > FILM_CENSUS_RADIUS_M)
-        return;
-    if (model_bounds_visible((model_bounds){at, at}, &view->view_projection))
-        (*counter)++;
-}
-
-film_census film_census_take(void)
-{
-    film_census taken = world_census;
-    world_census = (film_census){0};
-    return taken;
-}
-
 model_bounds film_object_showcase_bounds(const film_world *world, int object)
 {
     model_bounds box = film_objects[object].desc->showcase;

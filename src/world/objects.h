@@ -29,15 +29,6 @@ int film_object_find(const char *name);
 const char *film_object_name(int object);
 /* The world box --object frames for this object. */
 model_bounds film_object_showcase_bounds(const film_world *world, int object);
-
-/* What the colour passes since the last film_census_take drew in view and
- * within FILM_CENSUS_RADIUS_M of the camera: the thin features whose
- * thinning or culling must not show. For the benchmark. */
-#define FILM_CENSUS_RADIUS_M 60.0f
-typedef struct film_census {
-    int grass_tufts, bushes, snowflakes;
-} film_census;
-film_census film_census_take(void);
 #endif
 
 #endif

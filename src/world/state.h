@@ -70,6 +70,16 @@ typedef struct film_world {
     float blizzard, blizzard_target;
 } film_world;
 
+#if MM_DEV
+/* What the colour passes drew in view within FILM_CENSUS_RADIUS_M of the
+ * camera: the thin features whose thinning or culling must not show
+ * (film_census_take, world.h). */
+#define FILM_CENSUS_RADIUS_M 60.0f
+typedef struct film_census {
+    int grass_tufts, bushes, snowflakes;
+} film_census;
+#endif
+
 /* The CPU copy of a mesh the simulation moves (the flag's cloth): kept
  * from precalc with its uv and colours, its positions rewritten and
  * uploaded once a frame. */

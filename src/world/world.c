@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "gradients.h"
+#include "world/family.h"
 
 #define ROCK_TEXTURE_SIDE 64        /* texels per side of the 3-D texture (thesis: 64) */
 #define ROCK_TEXTURE_SEED 0x524f434bu
@@ -122,3 +123,12 @@ void film_world_gpu_free(film_gpu *gpu)
     }
     gfx_textures_free(FILM_TEXTURE_COUNT, gpu->textures);
 }
+
+#if MM_DEV
+film_census film_census_take(void)
+{
+    film_census taken = world_census;
+    world_census = (film_census){0};
+    return taken;
+}
+#endif

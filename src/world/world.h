@@ -36,6 +36,12 @@ extern const char *const film_texture_names[FILM_TEXTURE_COUNT];
  * world's own restarts it from 0, so the result never depends on the path. */
 void film_world_advance(film_world *world, int64_t time_us);
 
+#if MM_DEV
+/* What the colour passes drew near the camera since the last call
+ * (film_census, state.h), for the benchmark; starts the next count. */
+film_census film_census_take(void);
+#endif
+
 /* ---- precalc, one slice at a time (frame/frame.h drives it) */
 
 /* Generates texture i and uploads it. */
