@@ -87,7 +87,7 @@ endif
 DEV_OBJ := $(patsubst %.c,$(BUILD)/dev/%.o,$(LIB_SRC))
 REL_OBJ := $(patsubst %.c,$(BUILD)/rel/%.o,$(LIB_SRC))
 
-.PHONY: all dev release test bench play clean size
+.PHONY: all dev release test bench play clean size windows
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -188,6 +188,55 @@ bench: all $(BENCH_BINS)
 	@for b in $(BENCH_BINS); do echo "== $$b"; $$b || exit 1; done
 
 size: release
+
+# ---------------------------------------------------------------- windows
+# `make windows`: the same film for Windows from the same sources, cross-
+# compiled with mingw-w64 on src/sys/win32/ (plain Win32, no SDL).
+#   build/missing-mesh.exe      the release, packed with UPX, size-gated
+#   build/missing-mesh-dev.exe  the dev program (stills, timeline; no capture)
+# Plain `make` does not build them; `make test` does (the Wine tests).
+# 64-bit: measured smaller packed than 32-bit (see docs/ARCHITECTURE.md),
+# and Debian's wine64 runs it without an i386 multiarch.
+WIN_CC      := x86_64-w64-mingw32-gcc
+WIN_BUILD   := $(BUILD)/win
+# No _POSIX_C_SOURCE: with it mingw links its own printf (~24 KB); msvcrt's
+# is enough. 0x0601: Windows 7 API (SetProcessDPIAware and older). With
+# APIENTRY set, glcorearb.h does not pull windows.h (and its macros IN,
+# near, ...) into every file; src/sys/win32/ undefines it again.
+WIN_STD     := -std=c11 -D__USE_MINGW_ANSI_STDIO=0 -D_WIN32_WINNT=0x0601 -DAPIENTRY=__stdcall
+WIN_SRC     := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
+	$(filter-out %_test.c,$(wildcard src/sys/win32/*.c))
+WIN_DEV_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(STB_CFLAGS) -O2 -DMM_DEV=1 -MMD -MP
+# -fdata-sections is left out: mingw would store zeroed statics as file data.
+WIN_REL_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) -Os -DMM_DEV=0 -MMD -MP \
+	-ffunction-sections -fno-asynchronous-unwind-tables -fno-unwind-tables \
+	-fno-stack-protector -fno-ident -fomit-frame-pointer -fmerge-all-constants -fno-math-errno
+WIN_LIBS    := -lopengl32 -lgdi32 -lwinmm
+WIN_SIZE_LIMIT := $(or $(shell sed -n 's/^windows[ \t]*//p' size_budget.txt 2>/dev/null),57344)
+
+WIN_DEV_OBJ := $(patsubst %.c,$(WIN_BUILD)/dev/%.o,$(WIN_SRC))
+WIN_REL_OBJ := $(patsubst %.c,$(WIN_BUILD)/rel/%.o,$(WIN_SRC))
+
+$(WIN_BUILD)/dev/%.o: %.c | $(GEN)
+	@mkdir -p $(dir $@)
+	$(WIN_CC) $(WIN_DEV_CFLAGS) -c -o $@ $<
+
+$(WIN_BUILD)/rel/%.o: %.c | $(GEN)
+	@mkdir -p $(dir $@)
+	$(WIN_CC) $(WIN_REL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/missing-mesh-dev.exe: $(WIN_BUILD)/dev/src/main/main_dev.o $(WIN_DEV_OBJ)
+	$(WIN_CC) -o $@ $^ $(WIN_LIBS) -lm
+
+# The raw release: a GUI program (no console window), stripped.
+$(WIN_BUILD)/missing-mesh.raw.exe: $(WIN_BUILD)/rel/src/main/main_release.o $(WIN_REL_OBJ)
+	$(WIN_CC) -mwindows -s -Wl,--gc-sections -Wl,-Map,$(WIN_BUILD)/missing-mesh.map -o $@ $^ $(WIN_LIBS) -lm
+
+$(BUILD)/missing-mesh.exe: $(WIN_BUILD)/missing-mesh.raw.exe tools/pack/pack_windows.sh tools/pack/size_report_windows.sh
+	sh tools/pack/pack_windows.sh $< $@
+	sh tools/pack/size_report_windows.sh $@ $< $(WIN_SIZE_LIMIT)
+
+windows: $(BUILD)/missing-mesh.exe $(BUILD)/missing-mesh-dev.exe
 
 # ---------------------------------------------------------------- playing
 play:

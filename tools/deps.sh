@@ -10,6 +10,11 @@ PLAY_PACKAGES="gcc make pkgconf libc6-dev libsdl2-dev libgl-dev libegl-dev libeg
 # Testing adds the unit-test library, a virtual X server for the release's
 # window, the GLSL reference validator, dash, GIMP's gradients and unshare.
 TEST_PACKAGES="$PLAY_PACKAGES libcmocka-dev xvfb xauth glslang-tools dash gimp-data util-linux"
+# The Windows release and its tests: the cross compiler, Wine to run it,
+# UPX (from bookworm-backports) to pack it, and xdotool to type into its
+# window (ffmpeg, already here, takes its screenshots).
+WINDOWS_PACKAGES="mingw-w64 wine wine64 upx-ucl xdotool"
+TEST_PACKAGES="$TEST_PACKAGES $WINDOWS_PACKAGES"
 
 case "${1:-play}" in
 play) wanted=$PLAY_PACKAGES ;;
@@ -27,8 +32,16 @@ for package in $wanted; do
 done
 [ -z "$missing" ] && exit 0
 
+# upx-ucl is only in the backports suite: add it beside the machine's own
+# Debian source, same mirror, only the suite changed.
+add_backports() {
+    grep -rqs -- "-backports" /etc/apt/sources.list /etc/apt/sources.list.d/ && return 0
+    sh "$(dirname "$0")/apt_backports.sh" > /etc/apt/sources.list.d/mm-backports.list
+}
+
 if [ "$(id -u)" = 0 ]; then
     echo "installing:$missing"
+    case "$missing" in *upx-ucl*) add_backports ;; esac
     apt-get update
     DEBIAN_FRONTEND=noninteractive apt-get install -y $missing
 else

@@ -12,6 +12,7 @@
 #include "app/player.h"
 #include "story/narration.h"
 #include "story/story.h"
+#include "sys/dev.h"
 
 int main(int argc, char **argv)
 {
@@ -36,6 +37,7 @@ int main(int argc, char **argv)
     switch (options.action) {
     case CLI_HELP:
         fputs(cli_usage, stdout);
+        fputs(sys_dev_limits, stdout);
         return 0;
     case CLI_TIMELINE:
         for (int beat = 0; beat < BEAT_COUNT; beat++)

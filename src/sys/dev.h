@@ -59,6 +59,9 @@ void sys_interrupts_watch(bool on);
 /* The signal number that arrived while watched, or 0. */
 int sys_interrupted(void);
 
+/* ---- what this platform's dev build lacks, for --help ("" where nothing) */
+extern const char sys_dev_limits[];
+
 /* ---- time */
 /* Monotonic microseconds from an arbitrary start; needs no sys_open. */
 uint64_t sys_clock_us(void);

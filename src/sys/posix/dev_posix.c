@@ -19,6 +19,8 @@
 
 extern char **environ;
 
+const char sys_dev_limits[] = "";
+
 /* ------------------------------------------------------------ files */
 
 struct sys_file {
