@@ -206,11 +206,11 @@ WIN_BUILD   := $(BUILD)/win
 WIN_STD     := -std=c11 -D__USE_MINGW_ANSI_STDIO=0 -D_WIN32_WINNT=0x0601 -DAPIENTRY=__stdcall
 WIN_SRC     := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
 	$(filter-out %_test.c,$(wildcard src/sys/win32/*.c))
-WIN_DEV_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(STB_CFLAGS) -O2 -DMM_DEV=1 -MMD -MP
+WIN_DEV_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) $(STB_CFLAGS) -O2 -DMM_DEV=1 -MMD -MP
 # -fdata-sections is left out: mingw would store zeroed statics as file data.
-WIN_REL_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) -Os -DMM_DEV=0 -MMD -MP \
+WIN_REL_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) -Oz -DMM_DEV=0 -MMD -MP \
 	-ffunction-sections -fno-asynchronous-unwind-tables -fno-unwind-tables \
-	-fno-stack-protector -fno-ident -fomit-frame-pointer -fmerge-all-constants -fno-math-errno
+	-fno-stack-protector -fno-ident -fomit-frame-pointer -fmerge-all-constants -fno-math-errno -flto=auto
 WIN_LIBS    := -lopengl32 -lgdi32 -lwinmm
 WIN_SIZE_LIMIT := $(or $(shell sed -n 's/^windows[ \t]*//p' size_budget.txt 2>/dev/null),57344)
 
@@ -228,9 +228,12 @@ $(WIN_BUILD)/rel/%.o: %.c | $(GEN)
 $(BUILD)/missing-mesh-dev.exe: $(WIN_BUILD)/dev/src/main/main_dev.o $(WIN_DEV_OBJ)
 	$(WIN_CC) -o $@ $^ $(WIN_LIBS) -lm
 
-# The raw release: a GUI program (no console window), stripped.
+# The raw release: a GUI program (no console window), stripped, started at
+# win32_entry without mingw's start-up code (src/sys/win32/entry_win32.c).
+WIN_REL_LDFLAGS := -mwindows -s -nostartfiles -Wl,-e,win32_entry -Wl,--gc-sections \
+	-Wl,--disable-reloc-section -Wl,-Map,$(WIN_BUILD)/missing-mesh.map
 $(WIN_BUILD)/missing-mesh.raw.exe: $(WIN_BUILD)/rel/src/main/main_release.o $(WIN_REL_OBJ)
-	$(WIN_CC) -mwindows -s -Wl,--gc-sections -Wl,-Map,$(WIN_BUILD)/missing-mesh.map -o $@ $^ $(WIN_LIBS) -lm
+	$(WIN_CC) $(WIN_REL_CFLAGS) $(WIN_REL_LDFLAGS) -o $@ $^ $(WIN_LIBS) -lm
 
 $(BUILD)/missing-mesh.exe: $(WIN_BUILD)/missing-mesh.raw.exe tools/pack/pack_windows.sh tools/pack/size_report_windows.sh
 	sh tools/pack/pack_windows.sh $< $@
