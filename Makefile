@@ -241,6 +241,9 @@ $(BUILD)/missing-mesh.exe: $(WIN_BUILD)/missing-mesh.raw.exe tools/pack/pack_win
 
 windows: $(BUILD)/missing-mesh.exe $(BUILD)/missing-mesh-dev.exe
 
+# The Wine tests (tests/windows_*_test.c) run both.
+test: windows
+
 # ---------------------------------------------------------------- playing
 play:
 	@sh tools/play.sh

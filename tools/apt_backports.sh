@@ -1,11 +1,19 @@
 #!/bin/sh
-# apt_backports.sh — prints a one-line apt source for this machine's Debian
-# release's backports suite, on the mirror the machine already uses (read
-# from /etc/apt/sources.list.d/*.sources in deb822 form or a classic
-# sources.list line): the project never names a mirror itself.
-#     apt_backports.sh > /etc/apt/sources.list.d/backports.list
+# apt_backports.sh [--print] — makes this machine's Debian release's
+# backports suite (where upx-ucl is) an apt source, on the mirror the
+# machine already uses (read from sources.list.d/*.sources in deb822 form
+# or a classic sources.list line): the project never names a mirror itself.
+# Does nothing when a backports source is there already; --print only
+# prints the line. APT_ROOT (default /etc/apt) is for testing.
 set -eu
 root=${APT_ROOT:-/etc/apt}
+if [ "${1:-}" != --print ]; then
+    grep -rqs -- "-backports" "$root/sources.list" "$root/sources.list.d/" && exit 0
+    line=$(sh "$0" --print)
+    echo "adding apt source: $line"
+    echo "$line" > "$root/sources.list.d/missing-mesh-backports.list"
+    exit 0
+fi
 # deb822: the first stanza whose Suites: has a plain release name.
 for file in "$root"/sources.list.d/*.sources; do
     [ -f "$file" ] || continue

@@ -32,16 +32,10 @@ for package in $wanted; do
 done
 [ -z "$missing" ] && exit 0
 
-# upx-ucl is only in the backports suite: add it beside the machine's own
-# Debian source, same mirror, only the suite changed.
-add_backports() {
-    grep -rqs -- "-backports" /etc/apt/sources.list /etc/apt/sources.list.d/ && return 0
-    sh "$(dirname "$0")/apt_backports.sh" > /etc/apt/sources.list.d/mm-backports.list
-}
-
 if [ "$(id -u)" = 0 ]; then
     echo "installing:$missing"
-    case "$missing" in *upx-ucl*) add_backports ;; esac
+    # upx-ucl is only in the backports suite.
+    case "$missing" in *upx-ucl*) sh "$(dirname "$0")/apt_backports.sh" ;; esac
     apt-get update
     DEBIAN_FRONTEND=noninteractive apt-get install -y $missing
 else
