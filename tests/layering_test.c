@@ -9,7 +9,8 @@
  *     short list of pure functions below, outside sys/.
  * Test files (*_test.c, mesh_test_util.h) are not part of any layer. The
  * objects are the dev build's (build/dev/src/), the release's main the
- * release's (build/rel/src/main/).
+ * release's (build/rel/src/main/), Windows' own files the Windows dev
+ * build's (build/win/dev/src/).
  *
  * The checker runs on the real tree, and on small trees made here with
  * one violation each, so it is seen to fail. */
@@ -261,6 +262,9 @@ static void layering_read_symbols(layering *l, const char *relative)
     snprintf(object, sizeof object, "%s/build/dev/src/%s.o", l->root, name);
     if (stat(object, &st) != 0)
         snprintf(object, sizeof object, "%s/build/rel/src/%s.o", l->root, name);
+    /* Windows' own files (sys/win32/): the Windows dev build's object. */
+    if (stat(object, &st) != 0)
+        snprintf(object, sizeof object, "%s/build/win/dev/src/%s.o", l->root, name);
     if (stat(object, &st) != 0) {
         layering_problem(l, "no object file %s: build the dev build first", object);
         return;

@@ -119,16 +119,23 @@ static const char *shot_path(const char *name)
     return path;
 }
 
+/* The screenshot, checked to be of the whole screen. */
+static test_image load_shot(const char *png, int width, int height)
+{
+    test_image shot = test_load_png(png);
+    assert_non_null(shot.rgba);
+    assert_int_equal(shot.width, width);
+    assert_int_equal(shot.height, height);
+    return shot;
+}
+
 static void release_letterboxes_a_4_3_screen_and_quits_on_escape(void **state)
 {
     const char *png = shot_path("windows_release_640x480.png");
     remove(png);
     PLAY_LOOK_AND_ESCAPE(640, 480, png);
     check_escape();
-    test_image shot = test_load_png(png);
-    assert_non_null(shot.rgba);
-    assert_int_equal(shot.width, 640);
-    assert_int_equal(shot.height, 480);
+    test_image shot = load_shot(png, 640, 480);
     /* 640x360 of film in the middle: 60 rows of black above and below. */
     for (int y = 0; y < 58; y++) {
         assert_true(row_is_black(&shot, y));
@@ -145,10 +152,7 @@ static void release_fills_a_16_9_screen_and_quits_on_escape(void **state)
     remove(png);
     PLAY_LOOK_AND_ESCAPE(1280, 720, png);
     check_escape();
-    test_image shot = test_load_png(png);
-    assert_non_null(shot.rgba);
-    assert_int_equal(shot.width, 1280);
-    assert_int_equal(shot.height, 720);
+    test_image shot = load_shot(png, 1280, 720);
     /* No bars: the film reaches the screen's edges. */
     assert_false(row_is_black(&shot, 1));
     assert_false(row_is_black(&shot, 718));

@@ -21,61 +21,12 @@ extern char **environ;
 
 const char sys_dev_limits[] = "";
 
-/* ------------------------------------------------------------ files */
-
-struct sys_file {
-    FILE *stream;
-    bool failed;
-    char path[SYS_PATH_MAX], temporary[SYS_PATH_MAX];
-};
-
-sys_file *sys_file_create(const char *path)
-{
-    sys_file *file = calloc(1, sizeof *file);
-    if (!file)
-        return 0;
-    snprintf(file->path, sizeof file->path, "%s", path);
-    snprintf(file->temporary, sizeof file->temporary, "%s.part", path);
-    file->stream = fopen(file->temporary, "wb");
-    if (!file->stream) {
-        free(file);
-        return 0;
-    }
-    return file;
-}
-
-bool sys_file_write(sys_file *file, const void *bytes, size_t size)
-{
-    if (!file->failed && size)
-        file->failed = fwrite(bytes, 1, size, file->stream) != size;
-    return !file->failed;
-}
-
-bool sys_file_publish(sys_file *file)
-{
-    bool closed = fclose(file->stream) == 0;
-    bool ok = !file->failed && closed && rename(file->temporary, file->path) == 0;
-    if (!ok)
-        remove(file->temporary);
-    free(file);
-    return ok;
-}
-
-void sys_file_discard(sys_file *file)
-{
-    fclose(file->stream);
-    remove(file->temporary);
-    free(file);
-}
+/* ------------------------------------------------------------ files
+ * (sys_file_create and the rest: sys/stdio/files_stdio.c) */
 
 bool sys_file_rename(const char *from, const char *to)
 {
     return rename(from, to) == 0;
-}
-
-void sys_file_remove(const char *path)
-{
-    remove(path);
 }
 
 bool sys_temp_file(const char *near, char *name, size_t name_size)

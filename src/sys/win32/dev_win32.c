@@ -1,80 +1,24 @@
 /* dev_win32.c — the dev build's OS services (sys/dev.h) on Windows. Files
- * and the clock work as on POSIX; starting a child process (capture's
- * ffmpeg) is Linux-only, so --capture says ffmpeg is missing. */
+ * (with sys/stdio/) and the clock work as on POSIX; starting a child
+ * process (capture's ffmpeg) is Linux-only, so --capture says ffmpeg is
+ * missing. */
 #include "sys/dev.h"
 
 #if MM_DEV
 #include <stdio.h>
-#include <stdlib.h>
 
 /* The Makefile sets APIENTRY for glcorearb.h; windows.h sets its own. */
 #undef APIENTRY
 #define WIN32_LEAN_AND_MEAN
 #include <windows.h>
 
-#define SYS_PATH_MAX 4096
-
 const char sys_dev_limits[] = "on Windows --capture is not available (Linux only)\n";
 
-struct sys_file {
-    FILE *stream;
-    bool failed;
-    char path[SYS_PATH_MAX], temporary[SYS_PATH_MAX];
-};
-
-sys_file *sys_file_create(const char *path)
-{
-    sys_file *file = calloc(1, sizeof *file);
-    if (!file)
-        return 0;
-    snprintf(file->path, sizeof file->path, "%s", path);
-    snprintf(file->temporary, sizeof file->temporary, "%s.part", path);
-    file->stream = fopen(file->temporary, "wb");
-    if (!file->stream) {
-        free(file);
-        return 0;
-    }
-    return file;
-}
-
-bool sys_file_write(sys_file *file, const void *bytes, size_t size)
-{
-    if (!file->failed && size)
-        file->failed = fwrite(bytes, 1, size, file->stream) != size;
-    return !file->failed;
-}
-
-/* MoveFileEx replaces an existing file, which rename() on Windows refuses. */
-static bool sys_replace(const char *from, const char *to)
-{
-    return MoveFileExA(from, to, MOVEFILE_REPLACE_EXISTING) != 0;
-}
-
-bool sys_file_publish(sys_file *file)
-{
-    bool closed = fclose(file->stream) == 0;
-    bool ok = !file->failed && closed && sys_replace(file->temporary, file->path);
-    if (!ok)
-        remove(file->temporary);
-    free(file);
-    return ok;
-}
-
-void sys_file_discard(sys_file *file)
-{
-    fclose(file->stream);
-    remove(file->temporary);
-    free(file);
-}
-
+/* MoveFileEx replaces an existing file, which rename() on Windows refuses;
+ * sys/stdio/files_stdio.c publishes files through it. */
 bool sys_file_rename(const char *from, const char *to)
 {
-    return sys_replace(from, to);
-}
-
-void sys_file_remove(const char *path)
-{
-    remove(path);
+    return MoveFileExA(from, to, MOVEFILE_REPLACE_EXISTING) != 0;
 }
 
 bool sys_temp_file(const char *beside, char *name, size_t name_size)

@@ -19,7 +19,10 @@
 static struct {
     HWND window;
     HDC dc;
-    bool fullscreen;
+    sys_desc desc;
+    HANDLE window_ready;        /* set by the input thread once the window exists */
+    /* Written by the input thread under input_lock, read by sys_poll. */
+    CRITICAL_SECTION input_lock;
     bool quit;
     int key_count;
     sys_key keys[SYS_MAX_KEYS_PER_POLL];
@@ -52,30 +55,45 @@ static sys_key sys_key_from_virtual(WPARAM code)
     }
 }
 
+/* ESC, Alt-F4 or the window's close. The release ends the process here
+ * and now, whatever frame the main thread is drawing (it leaves every
+ * resource to the exit anyway); the dev build lets the app's cleanup run.
+ * The window is never destroyed: DestroyWindow costs seconds under Wine
+ * without a window manager. */
+static void sys_quit(void)
+{
+#if !MM_DEV
+    TerminateProcess(GetCurrentProcess(), 0);
+#endif
+    EnterCriticalSection(&sys.input_lock);
+    sys.quit = true;
+    LeaveCriticalSection(&sys.input_lock);
+}
+
 static LRESULT CALLBACK sys_window_proc(HWND window, UINT message, WPARAM wparam, LPARAM lparam)
 {
     switch (message) {
     case WM_CLOSE:
-        /* The window is never destroyed: the process exit takes it, and
-         * DestroyWindow costs seconds under Wine without a window manager. */
-        sys.quit = true;
+        sys_quit();
         return 0;
     case WM_SYSKEYDOWN:
         if (wparam == VK_F4) {
-            sys.quit = true;
+            sys_quit();
             return 0;
         }
         break;
     case WM_KEYDOWN: {
         if (wparam == VK_ESCAPE)
-            sys.quit = true;
+            sys_quit();
         sys_key key = sys_key_from_virtual(wparam);
+        EnterCriticalSection(&sys.input_lock);
         if (key != SYS_KEY_NONE && sys.key_count < SYS_MAX_KEYS_PER_POLL)
             sys.keys[sys.key_count++] = key;
+        LeaveCriticalSection(&sys.input_lock);
         return 0;
     }
     case WM_SETCURSOR:
-        if (sys.fullscreen && LOWORD(lparam) == HTCLIENT) {
+        if (sys.desc.fullscreen && LOWORD(lparam) == HTCLIENT) {
             SetCursor(0);
             return TRUE;
         }
@@ -84,11 +102,11 @@ static LRESULT CALLBACK sys_window_proc(HWND window, UINT message, WPARAM wparam
     return DefWindowProcA(window, message, wparam, lparam);
 }
 
-sys_result sys_open(const sys_desc *desc)
+/* The input thread: it owns the window and waits for its messages, so a
+ * key is seen the moment it comes, not after the frame being drawn. */
+static DWORD WINAPI sys_input_thread(void *unused)
 {
-    /* Without this Windows scales the window and reports a smaller
-     * desktop on high-DPI screens. */
-    SetProcessDPIAware();
+    const sys_desc *desc = &sys.desc;
     int width = desc->width, height = desc->height;
     if (width <= 0 || height <= 0 || desc->fullscreen) {
         width = GetSystemMetrics(SM_CXSCREEN);
@@ -104,17 +122,40 @@ sys_result sys_open(const sys_desc *desc)
         height = frame.bottom - frame.top;
         x = y = CW_USEDEFAULT;
     }
-    sys.fullscreen = desc->fullscreen;
     sys.window = wgl_window_create(style, x, y, width, height, desc->title ? desc->title : "Missing Mesh",
                                    sys_window_proc, desc->fullscreen ? 0 : LoadCursorA(0, (LPCSTR)IDC_ARROW));
+    if (sys.window) {
+        if (desc->fullscreen)
+            ShowCursor(FALSE);
+        SetForegroundWindow(sys.window);
+    }
+    SetEvent(sys.window_ready);
+    MSG message;
+    while (sys.window && GetMessageA(&message, 0, 0, 0) > 0) {
+        TranslateMessage(&message);
+        DispatchMessageA(&message);
+    }
+    return 0;
+}
+
+sys_result sys_open(const sys_desc *desc)
+{
+    /* Without this Windows scales the window and reports a smaller
+     * desktop on high-DPI screens. */
+    SetProcessDPIAware();
+    sys.desc = *desc;
+    InitializeCriticalSection(&sys.input_lock);
+    sys.window_ready = CreateEventA(0, TRUE, FALSE, 0);
+    if (!CreateThread(0, 0, sys_input_thread, 0, 0, 0))
+        return SYS_NO_DISPLAY;
+    WaitForSingleObject(sys.window_ready, INFINITE);
     if (!sys.window)
         return SYS_NO_DISPLAY;
-    if (desc->fullscreen)
-        ShowCursor(FALSE);
+    /* The context is the main thread's: it draws, the input thread only
+     * listens. */
     sys.dc = GetDC(sys.window);
     if (!wgl_context_create(sys.dc))
         return SYS_NO_GL;
-    SetForegroundWindow(sys.window);
     QueryPerformanceFrequency(&sys.counter_hz);
     QueryPerformanceCounter(&sys.start_counter);
     return SYS_OK;
@@ -146,15 +187,12 @@ void sys_swap(void)
 
 sys_input sys_poll(void)
 {
-    MSG message;
-    while (PeekMessageA(&message, 0, 0, 0, PM_REMOVE)) {
-        TranslateMessage(&message);
-        DispatchMessageA(&message);
-    }
+    EnterCriticalSection(&sys.input_lock);
     sys_input input = {.quit = sys.quit, .key_count = sys.key_count};
     for (int i = 0; i < sys.key_count; i++)
         input.keys[i] = sys.keys[i];
     sys.key_count = 0;
+    LeaveCriticalSection(&sys.input_lock);
     return input;
 }
 
