@@ -164,7 +164,7 @@ sys_result sys_open(const sys_desc *desc)
 void sys_close(void)
 {
     sys_audio_stop();
-    /* The context and the window go with the process (see WM_CLOSE). */
+    /* The context and the window go with the process (see sys_quit). */
 }
 
 void *sys_gl_proc(const char *name)
