@@ -78,9 +78,10 @@ REL_LDFLAGS += -nostartfiles -Wl,-u,_start
 # ---------------------------------------------------------------- sources
 # The platform backend: src/sys/$(PLATFORM)/ implements sys/sys.h (sdl on
 # Linux; win32 and web join later). The dev build's headless GL and its OS
-# services (sys/dev.h) are in src/sys/headless/ and src/sys/posix/.
+# services (sys/dev.h) are in src/sys/headless/ and src/sys/posix/ (with
+# src/sys/stdio/, the files published whole, which win32 shares).
 PLATFORM ?= sdl
-SYS_DIRS  := $(PLATFORM) headless posix
+SYS_DIRS  := $(PLATFORM) headless posix stdio
 ALL_SRC   := $(shell find src -name '*.c' | sort)
 LIB_SRC   := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
 	$(foreach d,$(SYS_DIRS),$(filter-out %_test.c,$(wildcard src/sys/$(d)/*.c)))
@@ -119,7 +120,7 @@ DEV_OBJ := $(patsubst %.c,$(BUILD)/dev/%.o,$(LIB_SRC))
 REL_OBJ := $(patsubst %.c,$(BUILD)/rel/%.o,$(LIB_SRC))
 RELDEV_OBJ := $(patsubst %.c,$(BUILD)/reldev/%.o,$(LIB_SRC) src/main/main_dev.c)
 
-.PHONY: all dev release test bench play clean size mutate
+.PHONY: all dev release test bench play clean size mutate windows
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -240,6 +241,63 @@ size: release
 
 mutate: all
 	@sh tools/mutate/mutate.sh
+
+# ---------------------------------------------------------------- windows
+# `make windows`: the same film for Windows from the same sources, cross-
+# compiled with mingw-w64 on src/sys/win32/ (plain Win32, no SDL).
+#   build/missing-mesh.exe      the release, packed with UPX, size-gated
+#   build/missing-mesh-dev.exe  the dev program (stills, timeline; no capture)
+# Plain `make` does not build them; `make test` does (the Wine tests).
+# 64-bit: measured smaller packed than 32-bit (see docs/ARCHITECTURE.md),
+# and Debian's wine64 runs it without an i386 multiarch.
+WIN_CC      := x86_64-w64-mingw32-gcc
+WIN_BUILD   := $(BUILD)/win
+# No _POSIX_C_SOURCE: with it mingw links its own printf (~24 KB); msvcrt's
+# is enough. 0x0601: Windows 7 API (SetProcessDPIAware and older). With
+# APIENTRY set, glcorearb.h does not pull windows.h (and its macros IN,
+# near, ...) into every file; src/sys/win32/ undefines it again.
+WIN_STD     := -std=c11 -D__USE_MINGW_ANSI_STDIO=0 -D_WIN32_WINNT=0x0601 -DAPIENTRY=__stdcall
+WIN_SRC     := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
+	$(filter-out %_test.c,$(wildcard src/sys/win32/*.c src/sys/stdio/*.c))
+WIN_DEV_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) $(STB_CFLAGS) -O2 -DMM_DEV=1 -MMD -MP
+# -fdata-sections is left out: mingw would store zeroed statics as file data.
+# The Linux release's optimisation set (REL_OPT, without its line tables)
+# packs the Windows code smaller too: 59,904 -> 54,784 bytes with UPX.
+WIN_REL_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) -Oz -DMM_DEV=0 -MMD -MP \
+	-ffunction-sections -fno-asynchronous-unwind-tables -fno-unwind-tables \
+	-fno-stack-protector -fno-ident -fomit-frame-pointer -fmerge-all-constants -fno-math-errno $(filter-out -g1,$(REL_OPT))
+WIN_LIBS    := -lopengl32 -lgdi32 -lwinmm
+WIN_SIZE_LIMIT := $(or $(shell sed -n 's/^windows[ \t]*//p' size_budget.txt 2>/dev/null),57344)
+
+WIN_DEV_OBJ := $(patsubst %.c,$(WIN_BUILD)/dev/%.o,$(WIN_SRC))
+WIN_REL_OBJ := $(patsubst %.c,$(WIN_BUILD)/rel/%.o,$(WIN_SRC))
+
+$(WIN_BUILD)/dev/%.o: %.c Makefile | $(GEN)
+	@mkdir -p $(dir $@)
+	$(WIN_CC) $(WIN_DEV_CFLAGS) -c -o $@ $<
+
+$(WIN_BUILD)/rel/%.o: %.c Makefile | $(GEN)
+	@mkdir -p $(dir $@)
+	$(WIN_CC) $(WIN_REL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/missing-mesh-dev.exe: $(WIN_BUILD)/dev/src/main/main_dev.o $(WIN_DEV_OBJ)
+	$(WIN_CC) -o $@ $^ $(WIN_LIBS) -lm
+
+# The raw release: a GUI program (no console window), stripped, started at
+# win32_entry without mingw's start-up code (src/sys/win32/entry_win32.c).
+WIN_REL_LDFLAGS := -mwindows -s -nostartfiles -Wl,-e,win32_entry -Wl,--gc-sections \
+	-Wl,--disable-reloc-section -Wl,-Map,$(WIN_BUILD)/missing-mesh.map
+$(WIN_BUILD)/missing-mesh.raw.exe: $(WIN_BUILD)/rel/src/main/main_release.o $(WIN_REL_OBJ)
+	$(WIN_CC) $(WIN_REL_CFLAGS) $(WIN_REL_LDFLAGS) -o $@ $^ $(WIN_LIBS) -lm
+
+$(BUILD)/missing-mesh.exe: $(WIN_BUILD)/missing-mesh.raw.exe tools/pack/pack_windows.sh tools/pack/size_report_windows.sh
+	sh tools/pack/pack_windows.sh $< $@
+	sh tools/pack/size_report_windows.sh $@ $< $(WIN_SIZE_LIMIT)
+
+windows: $(BUILD)/missing-mesh.exe $(BUILD)/missing-mesh-dev.exe
+
+# The Wine tests (tests/windows_*_test.c) run both.
+test: windows
 
 # ---------------------------------------------------------------- playing
 play:

@@ -11,6 +11,11 @@ PLAY_PACKAGES="gcc make pkgconf libc6-dev libsdl2-dev libgl-dev libegl-dev libeg
 # window, the GLSL reference validator, dash, GIMP's gradients and unshare;
 # Xlib lets the quit test press keys and close the window.
 TEST_PACKAGES="$PLAY_PACKAGES libcmocka-dev xvfb xauth glslang-tools dash gimp-data util-linux libx11-dev"
+# The Windows release and its tests: the cross compiler, Wine to run it,
+# UPX (from bookworm-backports) to pack it, and xdotool to type into its
+# window (ffmpeg, already here, takes its screenshots).
+WINDOWS_PACKAGES="mingw-w64 wine wine64 upx-ucl xdotool"
+TEST_PACKAGES="$TEST_PACKAGES $WINDOWS_PACKAGES"
 
 case "${1:-play}" in
 play) wanted=$PLAY_PACKAGES ;;
@@ -30,6 +35,8 @@ done
 
 if [ "$(id -u)" = 0 ]; then
     echo "installing:$missing"
+    # upx-ucl is only in the backports suite.
+    case "$missing" in *upx-ucl*) sh "$(dirname "$0")/apt_backports.sh" ;; esac
     apt-get update
     DEBIAN_FRONTEND=noninteractive apt-get install -y $missing
 else
