@@ -156,6 +156,41 @@ $(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pa
 
 release: $(BUILD)/missing-mesh
 
+# ---------------------------------------------------------------- web
+# make web: the browser release in build/web/ (index.html and one gzipped
+# data file; size-checked against size_budget.txt's web line); make web-dev:
+# build/web-dev/, the same film with ?t=SECONDS stills for the tests. One
+# emcc call each compiles everything with src/sys/web/ as the platform
+# (the release's defines, MM_DEV=0). Debian's emscripten finds its
+# optimiser's node modules only through NODE_PATH.
+EMCC      ?= emcc
+WEB_SRC   := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
+	$(filter-out %_test.c,$(wildcard src/sys/web/*.c))
+WEB_DEPS  := $(WEB_SRC) $(shell find src -name '*.h') $(GEN)
+WEB_FLAGS := -std=c11 $(WARN) $(INCLUDE) -DMM_DEV=0 -Oz -flto -sENVIRONMENT=web -sFILESYSTEM=0 \
+	-sMODULARIZE=1 -sEXPORT_NAME=MissingMesh -sALLOW_MEMORY_GROWTH=1 -sMALLOC=emmalloc \
+	-sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sASSERTIONS=0 -sSUPPORT_ERRNO=0 -sTEXTDECODER=2
+WEB_PACK  := tools/pack/pack_web.sh web/page.html
+
+$(BUILD)/web-build/release/mm.js: src/main/main_release.c $(WEB_DEPS)
+$(BUILD)/web-build/dev/mm.js: src/main/main_web_dev.c $(WEB_DEPS)
+$(BUILD)/web-build/%/mm.js:
+	@mkdir -p $(dir $@)
+	NODE_PATH=/usr/share/nodejs $(EMCC) $(WEB_FLAGS) -o $@ $(filter %.c,$^)
+
+$(BUILD)/web/index.html: $(BUILD)/web-build/release/mm.js $(WEB_PACK) tools/pack/size_report_web.sh size_budget.txt
+	rm -rf $(BUILD)/web
+	sh tools/pack/pack_web.sh $< $(<:.js=.wasm) web/page.html $(BUILD)/web missing-mesh.dat
+	sh tools/pack/size_report_web.sh $(BUILD)/web size_budget.txt
+
+$(BUILD)/web-dev/index.html: $(BUILD)/web-build/dev/mm.js $(WEB_PACK)
+	rm -rf $(BUILD)/web-dev
+	sh tools/pack/pack_web.sh $< $(<:.js=.wasm) web/page.html $(BUILD)/web-dev missing-mesh-dev.dat
+
+.PHONY: web web-dev
+web: $(BUILD)/web/index.html
+web-dev: $(BUILD)/web-dev/index.html
+
 # ---------------------------------------------------------------- tests
 TEST_BINS := $(patsubst %.c,$(BUILD)/tests/%,$(UNIT_TESTS)) \
 	$(patsubst %.c,$(BUILD)/tests/%,$(TOOL_TESTS))

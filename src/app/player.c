@@ -41,7 +41,6 @@ typedef struct player_clock {
     /* Main thread. */
     int64_t film_us;            /* never runs backwards except on a seek */
     uint64_t previous_us;
-    int buffer_frames;
 } player_clock;
 
 static void player_audio(float *stereo, int frames, void *user)
@@ -78,13 +77,15 @@ static int64_t player_clock_now(player_clock *clock, bool paused)
     sys_audio_lock();
     int64_t rendered = clock->rendered_frame;
     uint64_t rendered_at = clock->rendered_at_us;
+    int64_t buffer_frames = sys_audio_buffer_frames();
     sys_audio_unlock();
     /* The chunk just rendered and the one before it are still queued in
-     * the device; between callbacks the timer carries the position on. */
-    int64_t queued = 2 * (int64_t)clock->buffer_frames;
+     * the device; between callbacks the timer carries the position on. A
+     * browser's queue changes length, so it is read each frame. */
+    int64_t queued = 2 * buffer_frames;
     int64_t heard = rendered - queued + (int64_t)(now_us - rendered_at) * SOUNDTRACK_SAMPLE_RATE / 1000000;
-    if (heard > rendered - clock->buffer_frames)
-        heard = rendered - clock->buffer_frames;
+    if (heard > rendered - buffer_frames)
+        heard = rendered - buffer_frames;
     int64_t film_us = heard * 1000000 / SOUNDTRACK_SAMPLE_RATE;
     if (film_us > clock->film_us)
         clock->film_us = film_us;
@@ -162,7 +163,6 @@ static void player_start(player *p)
     clock->audio = !mute && sys_audio_start(SOUNDTRACK_SAMPLE_RATE, player_audio, clock);
     if (!clock->audio && !mute)
         player_say("no audio device; playing silently");
-    clock->buffer_frames = sys_audio_buffer_frames();
     player_clock_seek(clock, p->desc->start_us);
 #if MM_DEV
     p->frame_started_us = sys_time_us();

@@ -7,8 +7,9 @@
 static GLuint gfx_compile(GLenum stage, const char *source)
 {
     /* Every shader targets GLSL 3.30 core; the sources are written so that
-     * "#version 300 es" with a precision line compiles them too. */
-    const char *parts[2] = {"#version 330 core\n", source};
+     * "#version 300 es" with precision lines (gl.h's web prelude) compiles
+     * them too. */
+    const char *parts[2] = {GL_SHADER_PRELUDE, source};
     GLuint shader = glCreateShader(stage);
     glShaderSource(shader, 2, parts, 0);
     glCompileShader(shader);

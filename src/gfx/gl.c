@@ -2,6 +2,16 @@
 
 #include "config.h"
 
+#ifdef __EMSCRIPTEN__
+bool gl_load(gl_proc_lookup get_proc)
+{
+    (void)get_proc;
+    GLint major = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    return major >= 3;
+}
+#else
+
 #define GL_FUNCTION(type, name) type name;
 #include "gfx/gl_functions.h"
 #undef GL_FUNCTION
@@ -37,3 +47,4 @@ bool gl_load(gl_proc_lookup get_proc)
     glGetIntegerv(GL_MINOR_VERSION, &minor);
     return major > 3 || (major == 3 && minor >= 3);
 }
+#endif
