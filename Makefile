@@ -190,6 +190,11 @@ $(BUILD)/web-dev/index.html: $(BUILD)/web-build/dev/mm.js $(WEB_PACK)
 .PHONY: web web-dev
 web: $(BUILD)/web/index.html
 web-dev: $(BUILD)/web-dev/index.html
+# The web dev page's entry point, compiled natively too, so the layering
+# test reads its symbols like the other entry points'; the tests play both
+# pages.
+all: $(BUILD)/rel/src/main/main_web_dev.o
+test: web web-dev
 
 # ---------------------------------------------------------------- tests
 TEST_BINS := $(patsubst %.c,$(BUILD)/tests/%,$(UNIT_TESTS)) \

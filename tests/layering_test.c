@@ -205,7 +205,7 @@ static void layering_read_includes(layering *l, const char *relative)
             layering_edge_add(l, from, layering_file(l, target), why);
         } else if (sscanf(p, "<%159[^>]>", target) == 1 && !in_sys) {
             bool allowed = LAYERING_IN(target, layering_pure_headers) ||
-                           (in_gfx && !strcmp(target, "GL/glcorearb.h"));
+                           (in_gfx && (!strcmp(target, "GL/glcorearb.h") || !strcmp(target, "GLES3/gl3.h")));
             if (!allowed)
                 layering_problem(l, "src/%s includes <%s>: platform and OS headers belong in sys/", relative,
                                  target);
@@ -261,6 +261,9 @@ static void layering_read_symbols(layering *l, const char *relative)
     snprintf(object, sizeof object, "%s/build/dev/src/%s.o", l->root, name);
     if (stat(object, &st) != 0)
         snprintf(object, sizeof object, "%s/build/rel/src/%s.o", l->root, name);
+    /* Another platform's backend is built by its own toolchain (make web). */
+    if (stat(object, &st) != 0 && !strncmp(relative, "sys/", 4))
+        return;
     if (stat(object, &st) != 0) {
         layering_problem(l, "no object file %s: build the dev build first", object);
         return;

@@ -77,7 +77,10 @@ static void bush_perpendicular_basis(vec3 axis, vec3 *u, vec3 *v)
 static vec3 bush_random_direction(rng_state *rng)
 {
     for (;;) {
-        vec3 p = vec3_make(rng_float(rng, -1, 1), rng_float(rng, -1, 1), rng_float(rng, -1, 1));
+        /* One draw a statement: the order of a call's arguments is the
+         * compiler's choice (GCC's was z, y, x; Clang's is x, y, z). */
+        float z = rng_float(rng, -1, 1), y = rng_float(rng, -1, 1), x = rng_float(rng, -1, 1);
+        vec3 p = vec3_make(x, y, z);
         float length_squared = vec3_dot(p, p);
         if (length_squared > 0.01f && length_squared <= 1)
             return vec3_normalize(p);

@@ -13,11 +13,17 @@ static void smoke_emit(smoke_state *s, vec3 emitter)
 {
     smoke_puff *p = &s->puffs[s->next];
     s->next = (s->next + 1) % SMOKE_MAX_PUFFS;
-    vec3 offset = vec3_make(rng_float(&s->rng, -SMOKE_SPREAD_M, SMOKE_SPREAD_M),
-                            rng_float(&s->rng, -SMOKE_SPREAD_M, SMOKE_SPREAD_M),
-                            rng_float(&s->rng, -SMOKE_SPREAD_M, SMOKE_SPREAD_M));
-    vec3 drift = vec3_make(rng_float(&s->rng, -0.3f, 0.3f), SMOKE_RISE_M_S * rng_float(&s->rng, 0.6f, 1.4f),
-                           rng_float(&s->rng, -0.3f, 0.3f));
+    /* One draw a declarator, in the order GCC happened to evaluate the
+     * arguments of vec3_make (z, y, x): the order of a call's arguments is
+     * the compiler's choice, and Clang's (the web build) is x, y, z. */
+    float offset_z = rng_float(&s->rng, -SMOKE_SPREAD_M, SMOKE_SPREAD_M);
+    float offset_y = rng_float(&s->rng, -SMOKE_SPREAD_M, SMOKE_SPREAD_M);
+    float offset_x = rng_float(&s->rng, -SMOKE_SPREAD_M, SMOKE_SPREAD_M);
+    float drift_z = rng_float(&s->rng, -0.3f, 0.3f);
+    float drift_y = SMOKE_RISE_M_S * rng_float(&s->rng, 0.6f, 1.4f);
+    float drift_x = rng_float(&s->rng, -0.3f, 0.3f);
+    vec3 offset = vec3_make(offset_x, offset_y, offset_z);
+    vec3 drift = vec3_make(drift_x, drift_y, drift_z);
     *p = (smoke_puff){vec3_add(emitter, offset), SMOKE_BIRTH_SIZE_M, drift, 0};
 }
 

@@ -11,7 +11,8 @@
  * synth ahead into AudioBuffers scheduled back to back on the audio clock,
  * until SYS_WEB_AUDIO_LEAD_S seconds are queued; a frame shorter than the
  * lead cannot starve the speaker. Where one does, the next buffer starts
- * late, and Module.underruns counts it.
+ * late, Module.underruns counts it and Module.audioGaps sums the silence
+ * (seconds of audio clock that carried no soundtrack).
  */
 #include "sys/sys.h"
 
@@ -19,7 +20,7 @@
 #include <emscripten/html5.h>
 
 #define SYS_WEB_AUDIO_CHUNK_FRAMES 4096
-#define SYS_WEB_AUDIO_LEAD_S 0.6
+#define SYS_WEB_AUDIO_LEAD_S 1.0
 #define SYS_WEB_GETENV_MAX 256
 
 static struct {
@@ -150,6 +151,7 @@ EM_JS(void, sys_web_audio_queue, (const float *stereo, int frames, int rate), {
     /* Behind the clock: the speaker ran dry before this buffer came. */
     if (Module.audioNext < a.currentTime) {
         Module.underruns++;
+        Module.audioGaps += a.currentTime + 0.05 - Module.audioNext;
         Module.audioNext = a.currentTime + 0.05;
     }
     source.start(Module.audioNext);
@@ -162,8 +164,8 @@ EM_JS(int, sys_web_audio_open, (void), {
         return 0;
     Module.audioOut = a.createGain();
     Module.audioOut.connect(a.destination);
-    Module.audioNext = a.currentTime + 0.05;
-    Module.underruns = 0;
+    Module.audioNext = Module.audioStart = a.currentTime + 0.05;
+    Module.underruns = Module.audioGaps = 0;
     return 1;
 });
 
