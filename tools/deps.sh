@@ -10,6 +10,11 @@ PLAY_PACKAGES="gcc make pkgconf libc6-dev libsdl2-dev libgl-dev libegl-dev libeg
 # Testing adds the unit-test library, a virtual X server for the release's
 # window, the GLSL reference validator, dash, GIMP's gradients and unshare.
 TEST_PACKAGES="$PLAY_PACKAGES libcmocka-dev xvfb xauth glslang-tools dash gimp-data util-linux"
+# The web release and its tests: Emscripten, zopfli for its data file,
+# Chromium's headless shell (software WebGL2); Node and npm come with it
+# or were there already (a machine with another Node keeps its own).
+WEB_PACKAGES="emscripten zopfli chromium-headless-shell"
+TEST_PACKAGES="$TEST_PACKAGES $WEB_PACKAGES"
 
 case "${1:-play}" in
 play) wanted=$PLAY_PACKAGES ;;
@@ -25,12 +30,23 @@ for package in $wanted; do
     *) missing="$missing $package" ;;
     esac
 done
-[ -z "$missing" ] && exit 0
+command -v npm >/dev/null 2>&1 || [ "${1:-play}" = play ] || missing="$missing npm"
+
+# The browser driver: puppeteer-core from npm into tools/web/node_modules
+# (git-ignored), with Debian's Chromium instead of a downloaded one.
+web_driver() {
+    [ "${1:-play}" = test ] || return 0
+    [ -d "$(dirname "$0")/web/node_modules/puppeteer-core" ] && return 0
+    (cd "$(dirname "$0")/web" && PUPPETEER_SKIP_DOWNLOAD=1 npm install --no-audit --no-fund --no-package-lock)
+}
+
+[ -z "$missing" ] && { web_driver "${1:-play}"; exit 0; }
 
 if [ "$(id -u)" = 0 ]; then
     echo "installing:$missing"
     apt-get update
     DEBIAN_FRONTEND=noninteractive apt-get install -y $missing
+    web_driver "${1:-play}"
 else
     echo "missing packages; install them with:" >&2
     echo "  sudo apt-get install -y$missing" >&2
