@@ -70,11 +70,8 @@ static void captured_frames_equal_stills_at_their_times(void **state)
         test_run_command(&run, "%s/missing-mesh-dev --still %.9f --size %dx%d --out %s", test_build_dir(),
                          FROM_S + (double)k / FPS, WIDTH, HEIGHT, still);
         assert_int_equal(run.status, 0);
-        test_image a = test_load_png(decoded), b = test_load_png(still);
-        assert_non_null(a.rgba);
-        assert_non_null(b.rgba);
-        assert_int_equal(a.width, b.width);
-        assert_int_equal(a.height, b.height);
+        test_image a, b;
+        test_load_png_pair(decoded, still, &a, &b);
         size_t differing = 0;
         for (size_t p = 0; p < (size_t)WIDTH * HEIGHT * 4; p++)
             differing += a.rgba[p] != b.rgba[p];

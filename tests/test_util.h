@@ -105,6 +105,18 @@ static inline test_image test_load_png(const char *path)
     return image;
 }
 
+/* Loads two PNGs that must exist and be the same size (a test's picture and
+ * its reference). */
+static inline void test_load_png_pair(const char *path_a, const char *path_b, test_image *a, test_image *b)
+{
+    *a = test_load_png(path_a);
+    *b = test_load_png(path_b);
+    assert_non_null(a->rgba);
+    assert_non_null(b->rgba);
+    assert_int_equal(a->width, b->width);
+    assert_int_equal(a->height, b->height);
+}
+
 static inline const uint8_t *test_pixel(const test_image *image, int x, int y)
 {
     return image->rgba + ((size_t)y * image->width + x) * 4;

@@ -8,7 +8,7 @@
  *   - ten seconds play with the audio context running, no late buffer, and
  *     the film ends when the heard sample reaches its end, not earlier;
  *   - without autoplay the page waits for the click, the click starts the
- *     sound, Escape stops with "play again";
+ *     sound, Escape stops with "play again", whose click plays again;
  *   - opened from file:// it says to serve it over HTTP.
  * The driver runs once (group setup); each test reads its report. */
 #include "test_util.h"
@@ -133,11 +133,8 @@ static void frame_matches_the_linux_still(void **state)
     test_run_command(&still, "%s/missing-mesh-dev --still %s --size " WEB_STILL_SIZE " --out %s", test_build_dir(),
                      time, linux_path);
     assert_int_equal(still.status, 0);
-    test_image web = test_load_png(web_path), native = test_load_png(linux_path);
-    assert_non_null(web.rgba);
-    assert_non_null(native.rgba);
-    assert_int_equal(web.width, native.width);
-    assert_int_equal(web.height, native.height);
+    test_image web, native;
+    test_load_png_pair(web_path, linux_path, &web, &native);
     int block = web_stills[index].block;
     double psnr = web_psnr(&web, &native, block);
     printf("# %s at %s s: PSNR %.1f dB pixel by pixel, %.1f dB in %dx%d blocks\n", web_stills[index].setting, time,
@@ -164,7 +161,7 @@ static void release_plays_on_the_heard_clock_without_gaps(void **state)
     assert_string_equal(value, "play_again");
 }
 
-static void the_film_waits_for_the_click_and_escape_stops_it(void **state)
+static void the_film_waits_for_the_click_escape_stops_it_and_it_plays_again(void **state)
 {
     char value[64];
     assert_non_null(web_report_value("click ", "before", value, sizeof value));
@@ -177,6 +174,9 @@ static void the_film_waits_for_the_click_and_escape_stops_it(void **state)
     assert_string_equal(value, "running");
     assert_non_null(web_report_value("click ", "after_escape", value, sizeof value));
     assert_string_equal(value, "play_again");
+    /* Its click plays again, with sound, on one fresh canvas. */
+    assert_non_null(web_report_value("click ", "again", value, sizeof value));
+    assert_string_equal(value, "running_1");
 }
 
 static void from_a_file_it_says_to_serve_it_over_http(void **state)
@@ -193,7 +193,7 @@ int main(void)
         cmocka_unit_test(web_release_fits_its_budget),
         cmocka_unit_test(pages_have_no_errors_and_fetch_only_their_files),
         cmocka_unit_test(release_plays_on_the_heard_clock_without_gaps),
-        cmocka_unit_test(the_film_waits_for_the_click_and_escape_stops_it),
+        cmocka_unit_test(the_film_waits_for_the_click_escape_stops_it_and_it_plays_again),
     };
     static char names[WEB_STILL_COUNT][64];
     for (int i = 0; i < WEB_STILL_COUNT; i++) {

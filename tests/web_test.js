@@ -8,7 +8,7 @@
 //                         buffers that started late (underruns), the heard time at the
 //                         film's end, frames per second, the wall time
 //   click K=V ...         the release page without autoplay: before and after the click,
-//                         then Escape
+//                         then Escape, then "play again" (the audio state and the canvases)
 //   file TEXT             what the page says opened from file://
 // Files are served by a server of its own on 127.0.0.1, which logs every
 // request too.
@@ -91,6 +91,7 @@ async function release(browser, base) {
     await page.evaluate(watch);
     const playing = Date.now();
     const state = await page.evaluate(() => mm.audio.state);
+    await page.screenshot({path: path.join(out, 'web_release_page.png')});
     const end = await page.waitForFunction(() => {
         if (!mm.ended)
             return false;
@@ -112,14 +113,21 @@ async function click(browser, base) {
     await new Promise((resolve) => setTimeout(resolve, 1500));
     const before = await page.evaluate(() => ({line: document.getElementById('line').textContent,
                                                  started: !!window.mm, state: window.audio && audio.state}));
+    await page.screenshot({path: path.join(out, 'web_click_page.png')});
     await page.mouse.click(10, 10);
     await page.waitForFunction('window.mm && mm.audioOut', {timeout: 60000, polling: 50});
     const after = await page.evaluate(() => mm.audio.state);
     await page.keyboard.press('Escape');
     await page.waitForFunction('mm.ended', {timeout: 10000, polling: 50});
     const last = await page.evaluate(() => document.getElementById('line').textContent);
+    // "play again" starts a fresh run on a fresh canvas, with sound.
+    await page.evaluate(() => { window.first_run = mm; });
+    await page.click('#line');
+    await page.waitForFunction('window.mm != first_run && mm.audioOut', {timeout: 60000, polling: 50});
+    const again = await page.evaluate(() => mm.audio.state + '_' + document.querySelectorAll('canvas').length);
     report(`click before=${before.line.replace(/ /g, '_')} started_before=${before.started} ` +
-           `state_before=${before.state} state_after=${after} after_escape=${last.replace(/ /g, '_')}`);
+           `state_before=${before.state} state_after=${after} after_escape=${last.replace(/ /g, '_')} ` +
+           `again=${again}`);
     await page.close();
 }
 

@@ -101,7 +101,8 @@ void sys_audio_lock(void);
 void sys_audio_unlock(void);
 void sys_audio_pause(bool paused);
 /* Frames the device holds between the callback and the speaker: how far
- * what was just rendered is ahead of what is heard. */
+ * what was just rendered is ahead of what is heard. Read each frame: in a
+ * browser the queue's length changes with the frame time. */
 int sys_audio_buffer_frames(void);
 
 #endif
