@@ -5,6 +5,7 @@
 #   make test       every unit and integration test; ends with "N passed, N failed"
 #   make bench      benchmarks (generators, textures, rendering)
 #   make play       the same as tools/play.sh: install what is missing, build, play
+#   make web        the browser release in build/web/ (Emscripten), size-checked
 #
 # Conventions that let a module add files without touching this Makefile:
 #   src/**/*.c          library code, compiled twice (MM_DEV=1 and MM_DEV=0)
