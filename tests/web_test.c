@@ -63,6 +63,14 @@ static double web_report_number(const char *line, const char *key)
     return web_report_value(line, key, value, sizeof value) ? atof(value) : NAN;
 }
 
+/* The report line `line` says key=expected. */
+static void web_assert_report(const char *line, const char *key, const char *expected)
+{
+    char value[64];
+    assert_non_null(web_report_value(line, key, value, sizeof value));
+    assert_string_equal(value, expected);
+}
+
 static int web_setup(void **state)
 {
     char times[256] = "";
@@ -146,9 +154,7 @@ static void frame_matches_the_linux_still(void **state)
 
 static void release_plays_on_the_heard_clock_without_gaps(void **state)
 {
-    char value[64];
-    assert_non_null(web_report_value("release ", "state", value, sizeof value));
-    assert_string_equal(value, "running");
+    web_assert_report("release ", "state", "running");
     assert_true(web_report_number("release ", "underruns") == 0);
     /* The film ends at its 10 s when the heard sample gets there: not a
      * lead's worth earlier (the clock would follow the rendered sound), and
@@ -157,26 +163,18 @@ static void release_plays_on_the_heard_clock_without_gaps(void **state)
     assert_true(fps > 0);
     assert_true(heard >= WEB_FILM_SECONDS - 0.1);
     assert_true(heard <= WEB_FILM_SECONDS + 2.0 / fps + 0.1);
-    assert_non_null(web_report_value("release ", "line", value, sizeof value));
-    assert_string_equal(value, "play_again");
+    web_assert_report("release ", "line", "play_again");
 }
 
 static void the_film_waits_for_the_click_escape_stops_it_and_it_plays_again(void **state)
 {
-    char value[64];
-    assert_non_null(web_report_value("click ", "before", value, sizeof value));
-    assert_string_equal(value, "click_to_start");
-    assert_non_null(web_report_value("click ", "started_before", value, sizeof value));
-    assert_string_equal(value, "false");
-    assert_non_null(web_report_value("click ", "state_before", value, sizeof value));
-    assert_string_equal(value, "suspended");
-    assert_non_null(web_report_value("click ", "state_after", value, sizeof value));
-    assert_string_equal(value, "running");
-    assert_non_null(web_report_value("click ", "after_escape", value, sizeof value));
-    assert_string_equal(value, "play_again");
+    web_assert_report("click ", "before", "click_to_start");
+    web_assert_report("click ", "started_before", "false");
+    web_assert_report("click ", "state_before", "suspended");
+    web_assert_report("click ", "state_after", "running");
+    web_assert_report("click ", "after_escape", "play_again");
     /* Its click plays again, with sound, on one fresh canvas. */
-    assert_non_null(web_report_value("click ", "again", value, sizeof value));
-    assert_string_equal(value, "running_1");
+    web_assert_report("click ", "again", "running_1");
 }
 
 static void from_a_file_it_says_to_serve_it_over_http(void **state)
