@@ -6,7 +6,7 @@
 //                         request, or a request for anything but the page's own two files
 //   release K=V ...       the release page with ?MM_FILM_END=10: the audio context's state,
 //                         buffers that started late (underruns), the heard time at the
-//                         film's end, frames per second, the wall time
+//                         film's end, frames per second, the longest frame, the wall time
 //   click K=V ...         the release page without autoplay: before and after the click,
 //                         then Escape, then "play again" (the audio state and the canvases)
 //   file TEXT             what the page says opened from file://
@@ -80,7 +80,15 @@ const releaseFiles = (base) => [`${base}/web/index.html`, `${base}/web/missing-m
 // clock is: the heard sample's time since the first buffer started.
 const watch = () => {
     window.frames_seen = 0;
-    const count = () => { window.frames_seen++; if (!(window.mm && mm.ended)) requestAnimationFrame(count); };
+    window.longest_frame = 0;
+    let last = performance.now();
+    const count = (now) => {
+        window.frames_seen++;
+        window.longest_frame = Math.max(window.longest_frame, now - last);
+        last = now;
+        if (!(window.mm && mm.ended))
+            requestAnimationFrame(count);
+    };
     requestAnimationFrame(count);
 };
 
@@ -100,9 +108,9 @@ async function release(browser, base) {
     }, {timeout: 60000, polling: 'raf'});
     const result = await end.jsonValue();
     const seconds = (Date.now() - playing) / 1000;
-    const frames = await page.evaluate(() => window.frames_seen);
+    const [frames, longest] = await page.evaluate(() => [window.frames_seen, window.longest_frame]);
     report(`release state=${state} underruns=${result.underruns} heard=${result.heard.toFixed(3)} ` +
-           `fps=${(frames / seconds).toFixed(1)} played=${seconds.toFixed(1)} ` +
+           `fps=${(frames / seconds).toFixed(1)} longest_frame_ms=${longest.toFixed(0)} played=${seconds.toFixed(1)} ` +
            `wall=${((Date.now() - started) / 1000).toFixed(1)} line=${result.line.replace(/ /g, '_')}`);
     await page.close();
 }
@@ -150,7 +158,9 @@ const launch = (args) => puppeteer.launch({executablePath: chromium, headless: '
     await stills(browser, base);
     await release(browser, base);
     await browser.close();
-    browser = await launch([]);
+    // A desktop browser's policy, stated: without it headless Chromium now
+    // and then lets the page start its sound unasked.
+    browser = await launch(['--autoplay-policy=document-user-activation-required']);
     await click(browser, base);
     await fromFile(browser);
     await browser.close();

@@ -20,7 +20,7 @@
 #include <emscripten/html5.h>
 
 #define SYS_WEB_AUDIO_CHUNK_FRAMES 4096
-#define SYS_WEB_AUDIO_LEAD_S 1.0
+#define SYS_WEB_AUDIO_LEAD_S 1.5
 #define SYS_WEB_GETENV_MAX 256
 
 static struct {
