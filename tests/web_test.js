@@ -5,7 +5,8 @@
 //   problem TEXT          a page error, a console error, a WebGL warning of ours, a failed
 //                         request, or a request for anything but the page's own two files
 //   release K=V ...       the release page with ?MM_FILM_END=10: the audio context's state,
-//                         buffers that started late (underruns), the heard time at the
+//                         buffers that started late (underruns), how far the sound is
+//                         rendered ahead (lead), the heard time at the
 //                         film's end, frames per second, the longest frame, the wall time
 //   click K=V ...         the release page without autoplay: before and after the click,
 //                         then Escape, then "play again" (the audio state and the canvases)
@@ -104,12 +105,13 @@ async function release(browser, base) {
         if (!mm.ended)
             return false;
         const heard = mm.audio.currentTime - (mm.audio.outputLatency || 0) - mm.audioStart - mm.audioGaps;
-        return {heard, underruns: mm.underruns, line: document.getElementById('line').textContent};
+        return {heard, underruns: mm.underruns, lead: mm.audioLead, line: document.getElementById('line').textContent};
     }, {timeout: 60000, polling: 'raf'});
     const result = await end.jsonValue();
     const seconds = (Date.now() - playing) / 1000;
     const [frames, longest] = await page.evaluate(() => [window.frames_seen, window.longest_frame]);
-    report(`release state=${state} underruns=${result.underruns} heard=${result.heard.toFixed(3)} ` +
+    report(`release state=${state} underruns=${result.underruns} lead_ms=${result.lead * 1000} ` +
+           `heard=${result.heard.toFixed(3)} ` +
            `fps=${(frames / seconds).toFixed(1)} longest_frame_ms=${longest.toFixed(0)} played=${seconds.toFixed(1)} ` +
            `wall=${((Date.now() - started) / 1000).toFixed(1)} line=${result.line.replace(/ /g, '_')}`);
     await page.close();

@@ -20,7 +20,7 @@
 #include <emscripten/html5.h>
 
 #define SYS_WEB_AUDIO_CHUNK_FRAMES 4096
-#define SYS_WEB_AUDIO_LEAD_S 1.5
+#define SYS_WEB_AUDIO_LEAD_S 2.0
 #define SYS_WEB_GETENV_MAX 256
 
 static struct {
@@ -158,10 +158,11 @@ EM_JS(void, sys_web_audio_queue, (const float *stereo, int frames, int rate), {
     Module.audioNext += frames / rate;
 });
 
-EM_JS(int, sys_web_audio_open, (void), {
+EM_JS(int, sys_web_audio_open, (double lead), {
     var a = Module.audio;
     if (!a || a.state != "running")
         return 0;
+    Module.audioLead = lead;
     Module.audioOut = a.createGain();
     Module.audioOut.connect(a.destination);
     Module.audioNext = Module.audioStart = a.currentTime + 0.05;
@@ -199,7 +200,7 @@ static void sys_web_audio_pump(void)
 
 bool sys_audio_start(int sample_rate, sys_audio_callback callback, void *user)
 {
-    if (!sys_web_audio_open())
+    if (!sys_web_audio_open(SYS_WEB_AUDIO_LEAD_S))
         return false;
     sys.audio_rate = sample_rate;
     sys.audio_callback = callback;
