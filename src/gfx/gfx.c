@@ -7,8 +7,9 @@
 static GLuint gfx_compile(GLenum stage, const char *source)
 {
     /* Every shader targets GLSL 3.30 core; the sources are written so that
-     * "#version 300 es" with a precision line compiles them too. */
-    const char *parts[2] = {"#version 330 core\n", source};
+     * "#version 300 es" with precision lines (gl.h's web prelude) compiles
+     * them too. */
+    const char *parts[2] = {GL_SHADER_PRELUDE, source};
     GLuint shader = glCreateShader(stage);
     glShaderSource(shader, 2, parts, 0);
     glCompileShader(shader);
@@ -105,7 +106,13 @@ void gfx_mesh_draw_runs(const gfx_mesh *mesh, const int *firsts, const int *inde
         int n = count - done < GFX_RUNS_AT_ONCE ? count - done : GFX_RUNS_AT_ONCE;
         for (int r = 0; r < n; r++)
             offsets[r] = (const void *)(sizeof(uint32_t) * (size_t)firsts[done + r]);
+#ifdef __EMSCRIPTEN__
+        /* WebGL2 (OpenGL ES 3.0) has no multi-draw: one draw per run. */
+        for (int r = 0; r < n; r++)
+            glDrawElements(GL_TRIANGLES, index_counts[done + r], GL_UNSIGNED_INT, offsets[r]);
+#else
         glMultiDrawElements(GL_TRIANGLES, index_counts + done, GL_UNSIGNED_INT, offsets, n);
+#endif
     }
 }
 
