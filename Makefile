@@ -308,7 +308,7 @@ WIN_REL_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) -Oz -DMM_DEV=0 -MMD 
 	-ffunction-sections -fno-asynchronous-unwind-tables -fno-unwind-tables \
 	-fno-stack-protector -fno-ident -fomit-frame-pointer -fmerge-all-constants -fno-math-errno $(filter-out -g1,$(REL_OPT))
 WIN_LIBS    := -lopengl32 -lgdi32 -lwinmm
-WIN_SIZE_LIMIT := $(or $(shell sed -n 's/^windows[ \t]*//p' size_budget.txt 2>/dev/null),57344)
+WIN_SIZE_LIMIT := $(shell awk '$$1 == "windows" { print $$2 }' $(SIZE_BUDGET))
 
 WIN_DEV_OBJ := $(patsubst %.c,$(WIN_BUILD)/dev/%.o,$(WIN_SRC))
 WIN_REL_OBJ := $(patsubst %.c,$(WIN_BUILD)/rel/%.o,$(WIN_SRC))

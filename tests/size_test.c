@@ -9,20 +9,6 @@
 
 static test_run run;
 
-/* The ledger's number for RELEASE, or -1. */
-static long budget_of(const char *release)
-{
-    FILE *f = fopen("size_budget.txt", "r");
-    char line[256], name[64];
-    long bytes = -1, value;
-    while (f && fgets(line, sizeof line, f))
-        if (line[0] != '#' && sscanf(line, "%63s %ld", name, &value) == 2 && strcmp(name, release) == 0)
-            bytes = value;
-    if (f)
-        fclose(f);
-    return bytes;
-}
-
 static long file_bytes(const char *path)
 {
     struct stat info;
@@ -31,7 +17,7 @@ static long file_bytes(const char *path)
 
 static void ledger_names_every_release(void **state)
 {
-    long linux_bytes = budget_of("linux"), windows_bytes = budget_of("windows"), web_bytes = budget_of("web");
+    long linux_bytes = test_size_budget("linux"), windows_bytes = test_size_budget("windows"), web_bytes = test_size_budget("web");
     assert_true(linux_bytes > 1024);
     /* Windows executables pack worse, and the web build is served whole. */
     assert_true(windows_bytes >= linux_bytes);
@@ -45,14 +31,14 @@ static void packed_release_fits_the_linux_budget(void **state)
     snprintf(path, sizeof path, "%s/missing-mesh", test_build_dir());
     long bytes = file_bytes(path);
     assert_true(bytes > 1024);
-    assert_true(bytes <= budget_of("linux"));
+    assert_true(bytes <= test_size_budget("linux"));
 }
 
 static void make_release_gates_on_the_ledger(void **state)
 {
     test_run_command(&run, "make -s -p -n release BUILD=%s 2>/dev/null | sed -n 's/^SIZE_LIMIT := //p'",
                      test_build_dir());
-    assert_int_equal(atol(run.out), budget_of("linux"));
+    assert_int_equal(atol(run.out), test_size_budget("linux"));
 }
 
 static const char *report_command =

@@ -176,4 +176,19 @@ static inline const char *test_unpack_dir(void)
     return dir;
 }
 
+/* The size ledger's (size_budget.txt) number for RELEASE (linux, windows,
+ * web), or -1; lines starting with # are comments. Run from the repo root. */
+static inline long test_size_budget(const char *release)
+{
+    FILE *f = fopen("size_budget.txt", "r");
+    char line[256], name[64];
+    long bytes = -1, value;
+    while (f && fgets(line, sizeof line, f))
+        if (line[0] != '#' && sscanf(line, "%63s %ld", name, &value) == 2 && strcmp(name, release) == 0)
+            bytes = value;
+    if (f)
+        fclose(f);
+    return bytes;
+}
+
 #endif

@@ -92,11 +92,7 @@ static int web_setup(void **state)
 
 static void web_release_fits_its_budget(void **state)
 {
-    char budget[256];
-    test_read_file("size_budget.txt", budget, sizeof budget);
-    const char *web = strstr(budget, "web ");
-    assert_non_null(web);
-    long limit = atol(web + 4);
+    long limit = test_size_budget("web");
     test_run command;
     test_run_command(&command, "cat %s/web/* | wc -c", test_build_dir());
     long served = atol(command.out);

@@ -19,22 +19,9 @@
 
 static test_run run;
 
-static long windows_size_budget(void)
-{
-    FILE *f = fopen("size_budget.txt", "r");
-    char kind[32];
-    long bytes, budget = 0;
-    while (f && fscanf(f, "%31s %ld", kind, &bytes) == 2)
-        if (strcmp(kind, "windows") == 0)
-            budget = bytes;
-    if (f)
-        fclose(f);
-    return budget;
-}
-
 static void packed_exe_fits_the_size_budget(void **state)
 {
-    long budget = windows_size_budget();
+    long budget = test_size_budget("windows");
     assert_true(budget > 0 && budget <= 65536);
     struct stat info;
     assert_int_equal(stat(windows_exe("missing-mesh.exe"), &info), 0);
