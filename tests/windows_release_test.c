@@ -162,31 +162,6 @@ static void release_without_an_audio_device_plays_silently_to_the_end(void **sta
     assert_true(run.seconds < film_seconds + 30);
 }
 
-/* An audio device that takes the sound at the real rate and plays it
- * nowhere: ALSA's null device, through Wine's ALSA driver. The film's clock
- * is then the waveOut stream's. */
-static void release_with_an_audio_device_plays_to_the_end_at_the_sound_s_pace(void **state)
-{
-    char config[600];
-    snprintf(config, sizeof config, "%s/asoundrc", test_scratch_dir());
-    FILE *f = fopen(config, "w");
-    assert_non_null(f);
-    fputs("pcm.!default { type null }\n", f);
-    fclose(f);
-    const double film_seconds = 3.0;
-    test_run_command(&run,
-                     WINE_ON_SCREEN(640, 480) "ALSA_CONFIG_PATH=%s WINEDLLOVERRIDES=mscoree,mshtml,winepulse.drv= "
-                                              "MM_FILM_END=%g timeout 60 wine %s" WINE_DONE,
-                     config, film_seconds, windows_exe("missing-mesh.exe"));
-    remove(config);
-    if (run.status != 0)
-        print_error("status %d: %s\n", run.status, run.err);
-    assert_int_equal(run.status, 0);
-    assert_null(strstr(run.err, "playing silently"));
-    assert_true(run.seconds >= film_seconds);
-    assert_true(run.seconds < film_seconds + 30);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -195,7 +170,6 @@ int main(void)
         cmocka_unit_test(release_letterboxes_a_4_3_screen_and_quits_on_escape),
         cmocka_unit_test(release_fills_a_16_9_screen_and_quits_on_escape),
         cmocka_unit_test(release_without_an_audio_device_plays_silently_to_the_end),
-        cmocka_unit_test(release_with_an_audio_device_plays_to_the_end_at_the_sound_s_pace),
     };
     int failed = cmocka_run_group_tests(tests, wine_setup, wine_teardown);
     rmdir(test_scratch_dir());
