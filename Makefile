@@ -82,7 +82,7 @@ REL_LDFLAGS += -nostartfiles -Wl,-u,_start
 # services (sys/dev.h) are in src/sys/headless/ and src/sys/posix/ (with
 # src/sys/stdio/, the files published whole, which win32 shares).
 PLATFORM ?= sdl
-SYS_DIRS  := $(PLATFORM) headless posix stdio
+SYS_DIRS  := $(PLATFORM) loop headless posix stdio
 ALL_SRC   := $(shell find src -name '*.c' | sort)
 LIB_SRC   := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
 	$(foreach d,$(SYS_DIRS),$(filter-out %_test.c,$(wildcard src/sys/$(d)/*.c)))
@@ -299,7 +299,7 @@ WIN_BUILD   := $(BUILD)/win
 # near, ...) into every file; src/sys/win32/ undefines it again.
 WIN_STD     := -std=c11 -D__USE_MINGW_ANSI_STDIO=0 -D_WIN32_WINNT=0x0601 -DAPIENTRY=__stdcall
 WIN_SRC     := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
-	$(filter-out %_test.c,$(wildcard src/sys/win32/*.c src/sys/stdio/*.c))
+	$(filter-out %_test.c,$(wildcard src/sys/win32/*.c src/sys/loop/*.c src/sys/stdio/*.c))
 WIN_DEV_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) $(STB_CFLAGS) -O2 -DMM_DEV=1 -MMD -MP
 # -fdata-sections is left out: mingw would store zeroed statics as file data.
 # The Linux release's optimisation set (REL_OPT, without its line tables)

@@ -203,26 +203,6 @@ sys_input sys_poll(void)
     return input;
 }
 
-sys_result sys_run(const sys_app_desc *app)
-{
-    sys_result opened = sys_open(&app->window);
-    if (opened != SYS_OK) {
-        sys_close();
-        return opened;
-    }
-    if (app->init(app->user)) {
-        for (;;) {
-            sys_input input = sys_poll();
-            if (!app->frame(&input, app->user))
-                break;
-            sys_swap();
-        }
-    }
-    app->cleanup(app->user);
-    sys_close();
-    return SYS_OK;
-}
-
 uint64_t sys_time_us(void)
 {
     LARGE_INTEGER now;
