@@ -1,8 +1,8 @@
 # Missing Mesh — one Makefile for both builds.
 #
 #   make            dev build (build/missing-mesh-dev) and packed release (build/missing-mesh)
-#   make release    packed release only, with the size report; fails above the
-#                   Linux number in size_budget.txt
+#   make release    the packed Linux and Windows releases only, with their size
+#                   reports; fails when either is above its number in size_budget.txt
 #   make test       every unit and integration test; ends with "N passed, N failed"
 #   make bench      benchmarks (generators, textures, rendering)
 #   make mutate     puts deliberate bugs in a scratch copy one at a time and
@@ -125,7 +125,7 @@ RELDEV_OBJ := $(patsubst %.c,$(BUILD)/reldev/%.o,$(LIB_SRC) src/main/main_dev.c)
 .DELETE_ON_ERROR:
 .SECONDARY:
 
-all: dev release
+all: dev $(BUILD)/missing-mesh
 dev: $(BUILD)/missing-mesh-dev
 
 # ---------------------------------------------------------------- generated data
@@ -200,7 +200,9 @@ $(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pa
 	sh tools/pack/pack.sh $< $@
 	sh tools/pack/size_report.sh $@ $< $<.full $(SIZE_LIMIT) $(REL_OBJ)
 
-release: $(BUILD)/missing-mesh
+# Both releases: the gate covers both (Windows needs mingw-w64; plain `make`
+# and tools/play.sh build only the Linux programs).
+release: $(BUILD)/missing-mesh $(BUILD)/missing-mesh.exe
 
 # ---------------------------------------------------------------- web
 # make web: the browser release in build/web/ (index.html and one gzipped
@@ -302,11 +304,12 @@ WIN_SRC     := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
 	$(filter-out %_test.c,$(wildcard src/sys/win32/*.c src/sys/loop/*.c src/sys/stdio/*.c))
 WIN_DEV_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) $(STB_CFLAGS) -O2 -DMM_DEV=1 -MMD -MP
 # -fdata-sections is left out: mingw would store zeroed statics as file data.
-# The Linux release's optimisation set (REL_OPT, without its line tables)
-# packs the Windows code smaller too: 59,904 -> 54,784 bytes with UPX.
+# The Linux release's optimisation set (REL_OPT) packs the Windows code
+# smaller too: 59,904 -> 54,784 bytes with UPX. Its line tables, which strip
+# removes, let the size report find each instruction's module here too.
 WIN_REL_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) -Oz -DMM_DEV=0 -MMD -MP \
 	-ffunction-sections -fno-asynchronous-unwind-tables -fno-unwind-tables \
-	-fno-stack-protector -fno-ident -fomit-frame-pointer -fmerge-all-constants -fno-math-errno $(filter-out -g1,$(REL_OPT))
+	-fno-stack-protector -fno-ident -fomit-frame-pointer -fmerge-all-constants -fno-math-errno $(REL_OPT)
 WIN_LIBS    := -lopengl32 -lgdi32 -lwinmm
 WIN_SIZE_LIMIT := $(shell awk '$$1 == "windows" { print $$2 }' $(SIZE_BUDGET))
 
@@ -326,14 +329,18 @@ $(BUILD)/missing-mesh-dev.exe: $(WIN_BUILD)/dev/src/main/main_dev.o $(WIN_DEV_OB
 
 # The raw release: a GUI program (no console window), stripped, started at
 # win32_entry without mingw's start-up code (src/sys/win32/entry_win32.c).
-WIN_REL_LDFLAGS := -mwindows -s -nostartfiles -Wl,-e,win32_entry -Wl,--gc-sections \
-	-Wl,--disable-reloc-section -Wl,-Map,$(WIN_BUILD)/missing-mesh.map
+# The link before strip (.full.exe) is what the size report reads.
+WIN_REL_LDFLAGS := -mwindows -nostartfiles -Wl,-e,win32_entry -Wl,--gc-sections \
+	-Wl,--disable-reloc-section -Wl,--no-insert-timestamp -Wl,-Map,$(WIN_BUILD)/missing-mesh.map
 $(WIN_BUILD)/missing-mesh.raw.exe: $(WIN_BUILD)/rel/src/main/main_release.o $(WIN_REL_OBJ)
-	$(WIN_CC) $(WIN_REL_CFLAGS) $(WIN_REL_LDFLAGS) -o $@ $^ $(WIN_LIBS) -lm
+	$(WIN_CC) $(WIN_REL_CFLAGS) $(WIN_REL_LDFLAGS) -o $(@:.raw.exe=.full.exe) $^ $(WIN_LIBS) -lm
+	x86_64-w64-mingw32-strip -s -o $@ $(@:.raw.exe=.full.exe)
 
-$(BUILD)/missing-mesh.exe: $(WIN_BUILD)/missing-mesh.raw.exe tools/pack/pack_windows.sh tools/pack/size_report_windows.sh
+$(BUILD)/missing-mesh.exe: $(WIN_BUILD)/missing-mesh.raw.exe tools/pack/pack_windows.sh tools/pack/size_report_windows.sh \
+		tools/pack/size_modules.sh $(SIZE_BUDGET)
 	sh tools/pack/pack_windows.sh $< $@
-	sh tools/pack/size_report_windows.sh $@ $< $(WIN_SIZE_LIMIT)
+	sh tools/pack/size_report_windows.sh $@ $< $(WIN_BUILD)/missing-mesh.full.exe $(WIN_SIZE_LIMIT) \
+		$(WIN_REL_OBJ) $(WIN_BUILD)/rel/src/main/main_release.o
 
 windows: $(BUILD)/missing-mesh.exe $(BUILD)/missing-mesh-dev.exe
 

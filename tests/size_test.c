@@ -2,7 +2,8 @@
  * release fits the Linux number of size_budget.txt, `make release` gates on
  * that same number, the gate really fails a release over it, and the report's
  * per-module packed costs add up to the real packed size (within 5 %), with
- * every byte of the ELF given to exactly one module. */
+ * every byte of the ELF given to exactly one module; and the same for the
+ * Windows release (its own number, its report by module, its gate). */
 #include "test_util.h"
 
 #include <sys/stat.h>
@@ -41,33 +42,65 @@ static void make_release_gates_on_the_ledger(void **state)
     assert_int_equal(atol(run.out), test_size_budget("linux"));
 }
 
-static const char *report_command =
-    "sh tools/pack/size_report.sh %s %s/rel/missing-mesh.elf %s/rel/missing-mesh.elf.full %ld "
-    "$(find %s/rel/src -name '*.o')";
+/* The size report of each release, given the packed file, a limit and the
+ * build folder; and the packed and raw files it reports on. */
+typedef struct {
+    const char *command, *packed, *raw;
+} size_report;
 
-static void size_gate_fails_a_release_over_its_limit(void **state)
+static const size_report linux_report = {
+    "sh tools/pack/size_report.sh %s %s/rel/missing-mesh.elf %s/rel/missing-mesh.elf.full %ld "
+    "$(find %s/rel/src -name '*.o')",
+    "missing-mesh", "rel/missing-mesh.elf"};
+static const size_report windows_report = {
+    "sh tools/pack/size_report_windows.sh %s %s/win/missing-mesh.raw.exe %s/win/missing-mesh.full.exe %ld "
+    "$(find %s/win/rel/src -name '*.o')",
+    "missing-mesh.exe", "win/missing-mesh.raw.exe"};
+
+static void make_release_gates_windows_on_the_ledger(void **state)
+{
+    test_run_command(&run, "make -s -p -n release BUILD=%s 2>/dev/null | sed -n 's/^WIN_SIZE_LIMIT := //p'",
+                     test_build_dir());
+    assert_int_equal(atol(run.out), test_size_budget("windows"));
+    /* `make release` builds and reports the Windows release too. */
+    test_run_command(&run, "make -n release BUILD=%s | grep -c 'size_report_windows.sh .*missing-mesh.exe'",
+                     test_build_dir());
+    assert_int_equal(atoi(run.out), 1);
+}
+
+static void gate_fails_over_the_limit(const size_report *report)
 {
     char copy[512], packed[512];
-    snprintf(packed, sizeof packed, "%s/missing-mesh", test_build_dir());
+    snprintf(packed, sizeof packed, "%s/%s", test_build_dir(), report->packed);
     snprintf(copy, sizeof copy, "%s/over", test_scratch_dir());
     test_run_command(&run, "cp %s %s", packed, copy);
     assert_int_equal(run.status, 0);
     long bytes = file_bytes(copy);
     const char *build = test_build_dir();
-    test_run_command(&run, report_command, copy, build, build, bytes - 1, build);
+    test_run_command(&run, report->command, copy, build, build, bytes - 1, build);
     assert_int_not_equal(run.status, 0);
     assert_non_null(strstr(run.err, "over the"));
     /* The build must not leave an over-size release behind. */
     assert_int_equal(file_bytes(copy), -1);
 }
 
-static void packed_costs_per_module_add_up_to_the_packed_size(void **state)
+static void size_gate_fails_a_release_over_its_limit(void **state)
+{
+    gate_fails_over_the_limit(&linux_report);
+}
+
+static void windows_size_gate_fails_a_release_over_its_limit(void **state)
+{
+    gate_fails_over_the_limit(&windows_report);
+}
+
+static void costs_add_up(const size_report *report)
 {
     char packed[512], elf[512];
     const char *build = test_build_dir();
-    snprintf(packed, sizeof packed, "%s/missing-mesh", build);
-    snprintf(elf, sizeof elf, "%s/rel/missing-mesh.elf", build);
-    test_run_command(&run, report_command, packed, build, build, 1L << 30, build);
+    snprintf(packed, sizeof packed, "%s/%s", build, report->packed);
+    snprintf(elf, sizeof elf, "%s/%s", build, report->raw);
+    test_run_command(&run, report->command, packed, build, build, 1L << 30, build);
     assert_int_equal(run.status, 0);
     /* Rows under "by module": NAME KIND RAW PACKED, then the stub's row. */
     const char *rows = strstr(run.out, "by module");
@@ -89,13 +122,23 @@ static void packed_costs_per_module_add_up_to_the_packed_size(void **state)
         }
     }
     long packed_bytes = file_bytes(packed);
-    /* Every byte of the ELF counted once. */
+    /* Every byte of the ELF (or exe) counted once. */
     assert_int_equal(raw_sum, file_bytes(elf));
     assert_true(modules >= 20);
     assert_true(shaders == 1);
     assert_true(text >= 1);
     print_message("# packed costs add up to %ld, the release is %ld bytes\n", packed_sum, packed_bytes);
     assert_true(labs(packed_sum - packed_bytes) * 20 <= packed_bytes);
+}
+
+static void packed_costs_per_module_add_up_to_the_packed_size(void **state)
+{
+    costs_add_up(&linux_report);
+}
+
+static void windows_packed_costs_per_module_add_up_to_the_packed_size(void **state)
+{
+    costs_add_up(&windows_report);
 }
 
 int main(void)
@@ -106,6 +149,9 @@ int main(void)
         cmocka_unit_test(make_release_gates_on_the_ledger),
         cmocka_unit_test(size_gate_fails_a_release_over_its_limit),
         cmocka_unit_test(packed_costs_per_module_add_up_to_the_packed_size),
+        cmocka_unit_test(make_release_gates_windows_on_the_ledger),
+        cmocka_unit_test(windows_size_gate_fails_a_release_over_its_limit),
+        cmocka_unit_test(windows_packed_costs_per_module_add_up_to_the_packed_size),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }
