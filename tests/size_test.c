@@ -62,8 +62,8 @@ static void make_release_gates_windows_on_the_ledger(void **state)
     test_run_command(&run, "make -s -p -n release BUILD=%s 2>/dev/null | sed -n 's/^WIN_SIZE_LIMIT := //p'",
                      test_build_dir());
     assert_int_equal(atol(run.out), test_size_budget("windows"));
-    /* `make release` builds and reports the Windows release too. */
-    test_run_command(&run, "make -n release BUILD=%s | grep -c 'size_report_windows.sh .*missing-mesh.exe'",
+    /* `make release` builds (and so reports) the Windows release too. */
+    test_run_command(&run, "make -s -p -n release BUILD=%s 2>/dev/null | grep -c '^release: .*/missing-mesh.exe'",
                      test_build_dir());
     assert_int_equal(atoi(run.out), 1);
 }
