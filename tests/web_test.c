@@ -9,8 +9,13 @@
  *     when the heard sample reaches its end, not earlier, and no buffer
  *     late (skipped, said so, on a machine so loaded that one frame took
  *     longer than the sound queued ahead);
- *   - without autoplay the page waits for the click, the click starts the
- *     sound, Escape stops with "play again", whose click plays again;
+ *   - under a desktop browser's autoplay policy the page waits for the
+ *     click with its clock still, the click starts the sound and goes
+ *     fullscreen, Escape leaves fullscreen and stops with "play again",
+ *     whose click plays again;
+ *   - the film played from near its end (the dev page's ?from=T) ends when
+ *     the heard sample reaches the end, says "play again" and holds its
+ *     last frame, the Linux still of the end;
  *   - opened from file:// it says to serve it over HTTP.
  * The driver runs once (group setup); each test reads its report. */
 #include "test_util.h"
@@ -39,7 +44,11 @@ static const struct {
 };
 #define WEB_STILL_COUNT (int)(sizeof web_stills / sizeof web_stills[0])
 
+/* The dev page plays the film's last seconds from here (end - this). */
+#define WEB_END_LEAD_SECONDS 4.0
+
 static test_run driver;
+static double web_film_end_seconds;
 
 /* The value after "key=" on the report line starting with `line`, or 0. */
 static const char *web_report_value(const char *line, const char *key, char *value, size_t size)
@@ -75,10 +84,15 @@ static void web_assert_report(const char *line, const char *key, const char *exp
 
 static int web_setup(void **state)
 {
+    /* The film's end as the Linux dev build's timeline gives it. */
+    test_run timeline;
+    test_run_command(&timeline, "%s/missing-mesh-dev --timeline | awk '$2 == \"end\" { print $1 }'", test_build_dir());
+    web_film_end_seconds = atof(timeline.out);
     char times[256] = "";
     for (int i = 0; i < WEB_STILL_COUNT; i++)
         snprintf(times + strlen(times), sizeof times - strlen(times), "%s%s", i ? "," : "", web_stills[i].time);
-    test_run_command(&driver, "node tests/web_test.js %s %s %s", test_build_dir(), test_scratch_dir(), times);
+    test_run_command(&driver, "node tests/web_test.js %s %s %s %.2f", test_build_dir(), test_scratch_dir(), times,
+                     web_film_end_seconds - WEB_END_LEAD_SECONDS);
     printf("# web driver (%.0f s):\n", driver.seconds);
     for (const char *line = driver.out; *line;) {
         int n = (int)strcspn(line, "\n");
@@ -176,28 +190,47 @@ static void release_plays_on_the_heard_clock_without_gaps(void **state)
 
 static void the_film_waits_for_the_click_escape_stops_it_and_it_plays_again(void **state)
 {
-    /* The page asks the browser: where its policy lets sound start without
-     * a gesture (headless Chromium here does so at times despite the
-     * --autoplay-policy flag), the film must start at once with no line;
-     * where it does not, the film waits for the click. Either way the page
-     * must follow what the browser allows. */
-    char state_before[64];
-    const char *line = strstr(driver.out, "click ");
-    assert_non_null(line);
-    assert_non_null(web_report_value(line, "state_before", state_before, sizeof state_before));
-    if (strcmp(state_before, "running") == 0) {
-        printf("# this browser lets sound start without a click: the autoplay branch was tested\n");
-        web_assert_report("click ", "before", "");
-        web_assert_report("click ", "started_before", "true");
-    } else {
-        web_assert_report("click ", "before", "click_to_start");
-        web_assert_report("click ", "started_before", "false");
-        web_assert_report("click ", "state_before", "suspended");
-    }
+    /* Before the click: the line, no film, the audio clock still. */
+    web_assert_report("click ", "before", "click_to_start");
+    web_assert_report("click ", "started_before", "false");
+    web_assert_report("click ", "state_before", "suspended");
+    assert_true(web_report_number("click ", "clock_before_ms") == 0);
+    /* The click: sound, its clock moving, fullscreen. */
     web_assert_report("click ", "state_after", "running");
+    assert_true(web_report_number("click ", "clock_after_ms") >= 500);
+    web_assert_report("click ", "fullscreen_after", "true");
+    /* Escape: out of fullscreen, stopped, "play again". */
     web_assert_report("click ", "after_escape", "play_again");
+    web_assert_report("click ", "fullscreen_after_escape", "false");
     /* Its click plays again, with sound, on one fresh canvas. */
     web_assert_report("click ", "again", "running_1");
+}
+
+static void the_film_ends_on_its_last_frame_with_play_again(void **state)
+{
+    assert_true(web_film_end_seconds > WEB_END_LEAD_SECONDS);
+    /* Played from end - lead: over when the heard sample gets to the end. */
+    double heard = web_report_number("end ", "heard");
+    printf("# from %.2f s: ended at %.3f s heard, the film ends at %.2f s\n",
+           web_film_end_seconds - WEB_END_LEAD_SECONDS, heard, web_film_end_seconds);
+    assert_true(heard >= WEB_END_LEAD_SECONDS - 0.1);
+    assert_true(heard <= WEB_END_LEAD_SECONDS + 1.0);
+    web_assert_report("end ", "line", "play_again");
+    /* The frame a second after the end is the film's last one. */
+    char web_path[512], linux_path[512];
+    assert_non_null(web_report_value("end ", "end_frame", web_path, sizeof web_path));
+    snprintf(linux_path, sizeof linux_path, "%s/linux_end.png", test_scratch_dir());
+    test_run still;
+    test_run_command(&still, "%s/missing-mesh-dev --still %.2f --size " WEB_STILL_SIZE " --out %s", test_build_dir(),
+                     web_film_end_seconds - 0.05, linux_path);
+    assert_int_equal(still.status, 0);
+    test_image web, native;
+    test_load_png_pair(web_path, linux_path, &web, &native);
+    double psnr = web_psnr(&web, &native, 1);
+    printf("# the last frame: PSNR %.1f dB against the Linux still\n", psnr);
+    assert_true(psnr >= WEB_MIN_PSNR_DB);
+    stbi_image_free(web.rgba);
+    stbi_image_free(native.rgba);
 }
 
 static void from_a_file_it_says_to_serve_it_over_http(void **state)
@@ -210,18 +243,19 @@ static void from_a_file_it_says_to_serve_it_over_http(void **state)
 
 int main(void)
 {
-    struct CMUnitTest tests[4 + WEB_STILL_COUNT + 1] = {
+    struct CMUnitTest tests[5 + WEB_STILL_COUNT + 1] = {
         cmocka_unit_test(web_release_fits_its_budget),
         cmocka_unit_test(pages_have_no_errors_and_fetch_only_their_files),
         cmocka_unit_test(release_plays_on_the_heard_clock_without_gaps),
         cmocka_unit_test(the_film_waits_for_the_click_escape_stops_it_and_it_plays_again),
+        cmocka_unit_test(the_film_ends_on_its_last_frame_with_play_again),
     };
     static char names[WEB_STILL_COUNT][64];
     for (int i = 0; i < WEB_STILL_COUNT; i++) {
-        tests[4 + i] = (struct CMUnitTest)cmocka_unit_test_prestate(frame_matches_the_linux_still, (void *)(intptr_t)i);
+        tests[5 + i] = (struct CMUnitTest)cmocka_unit_test_prestate(frame_matches_the_linux_still, (void *)(intptr_t)i);
         snprintf(names[i], sizeof names[i], "the_%s_frame_matches_the_linux_still", web_stills[i].setting);
-        tests[4 + i].name = names[i];
+        tests[5 + i].name = names[i];
     }
-    tests[4 + WEB_STILL_COUNT] = (struct CMUnitTest)cmocka_unit_test(from_a_file_it_says_to_serve_it_over_http);
+    tests[5 + WEB_STILL_COUNT] = (struct CMUnitTest)cmocka_unit_test(from_a_file_it_says_to_serve_it_over_http);
     return cmocka_run_group_tests(tests, web_setup, 0);
 }

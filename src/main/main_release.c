@@ -10,5 +10,7 @@ int main(void)
      * temporary directory allows executing files. */
     if (sys_getenv("MM_PROBE"))
         return 0;
-    return player_run(&(player_desc){0});
+    /* Static: in a browser the player reads it after main has returned. */
+    static const player_desc film = {0};
+    return player_run(&film);
 }

@@ -1,7 +1,8 @@
 /* main_web_dev.c — the web dev page (build/web-dev/): the release's film,
  * and with ?t=SECONDS one still: precalc, then the frame at that film time,
  * drawn once and held, so a test can compare it with the Linux dev build's
- * --still of the same time (the page's ?size=WxH fixes the canvas). */
+ * --still of the same time (the page's ?size=WxH fixes the canvas); with
+ * ?from=SECONDS the film from that time. */
 #include <stdlib.h>
 
 #include "app/player.h"
@@ -50,8 +51,16 @@ static void web_still_cleanup(void *user)
 int main(void)
 {
     const char *t = sys_getenv("t");
-    if (!t)
-        return player_run(&(player_desc){0});
+    if (!t) {
+        /* ?from=SECONDS plays from there: the tests see the film's end
+         * without playing all of it. */
+        const char *from = sys_getenv("from");
+        /* Static: the player reads it on every animation frame, long after
+         * main has returned to the browser. */
+        static player_desc film;
+        film.start_us = from ? (int64_t)(atof(from) * 1e6) : 0;
+        return player_run(&film);
+    }
     web_still.time_us = (int64_t)(atof(t) * 1e6);
     sys_app_desc app = {.init = web_still_init, .frame = web_still_frame, .cleanup = web_still_cleanup};
     return sys_run(&app) == SYS_OK ? 0 : 1;
