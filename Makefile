@@ -196,7 +196,7 @@ $(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel
 
 # The packed release: a POSIX sh stub followed by the LZMA stream.
 $(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pack/pack.sh tools/pack/size_report.sh \
-		$(SIZE_BUDGET)
+		tools/pack/size_modules.sh tools/pack/size_report_start.sh $(SIZE_BUDGET)
 	sh tools/pack/pack.sh $< $@
 	sh tools/pack/size_report.sh $@ $< $<.full $(SIZE_LIMIT) $(REL_OBJ)
 
@@ -337,7 +337,7 @@ $(WIN_BUILD)/missing-mesh.raw.exe: $(WIN_BUILD)/rel/src/main/main_release.o $(WI
 	x86_64-w64-mingw32-strip -s -o $@ $(@:.raw.exe=.full.exe)
 
 $(BUILD)/missing-mesh.exe: $(WIN_BUILD)/missing-mesh.raw.exe tools/pack/pack_windows.sh tools/pack/size_report_windows.sh \
-		tools/pack/size_modules.sh $(SIZE_BUDGET)
+		tools/pack/size_modules.sh tools/pack/size_report_start.sh $(SIZE_BUDGET)
 	sh tools/pack/pack_windows.sh $< $@
 	sh tools/pack/size_report_windows.sh $@ $< $(WIN_BUILD)/missing-mesh.full.exe $(WIN_SIZE_LIMIT) \
 		$(WIN_REL_OBJ) $(WIN_BUILD)/rel/src/main/main_release.o

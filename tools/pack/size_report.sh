@@ -21,17 +21,9 @@
 # add up to the compressed regrouped ELF, within a few percent of the real
 # payload.
 set -eu
-packed=$1
-elf=$2
-full=$3
-limit=$4
-shift 4
 here=$(dirname "$0")
-work=$(mktemp -d)
-# The report is written out whole at the end: `make -j release` runs the
-# Linux and the Windows report at once, and their lines must not mix.
-exec 3>&1 >"$work/report"
-trap 'cat "$work/report" >&3; rm -rf "$work"' 0
+. "$here/size_report_start.sh"
+elf=$binary
 
 packed_bytes=$(wc -c <"$packed")
 elf_bytes=$(wc -c <"$elf")

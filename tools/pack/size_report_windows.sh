@@ -13,17 +13,9 @@
 # around its compressed stream (its loader, headers and imports), the packed
 # size less the stream's length as UPX's own header records it.
 set -eu
-packed=$1
-raw=$2
-full=$3
-limit=$4
-shift 4
 here=$(dirname "$0")
-work=$(mktemp -d)
-# The report is written out whole at the end: `make -j release` runs the
-# Linux and the Windows report at once, and their lines must not mix.
-exec 3>&1 >"$work/report"
-trap 'cat "$work/report" >&3; rm -rf "$work"' 0
+. "$here/size_report_start.sh"
+raw=$binary
 objdump=x86_64-w64-mingw32-objdump
 
 packed_bytes=$(wc -c <"$packed")
