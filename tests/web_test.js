@@ -230,8 +230,8 @@ const launch = (args) => puppeteer.launch({executablePath: chromium, headless: '
     await release(browser, base);
     await end(browser, base, endFrom);
     await browser.close();
-    // A desktop browser's policy, stated: without it headless Chromium now
-    // and then lets the page start its sound unasked.
+    // A desktop browser's policy, stated (headless Chromium does not always
+    // keep it: the click test's page also gets gesturePolicy).
     browser = await launch(['--autoplay-policy=document-user-activation-required']);
     await click(browser, base);
     await fromFile(browser);
