@@ -32,8 +32,9 @@ trap 'rm -rf "$work"' 0
 
 packed_bytes=$(wc -c <"$packed")
 elf_bytes=$(wc -c <"$elf")
-stub_lines=$(sed -n '/^exit 1$/=' "$packed" | head -n 1)
-stub_bytes=$(head -n "$stub_lines" "$packed" | wc -c)
+# The stub is whatever precedes the payload, which pack.sh makes the same
+# way every time.
+stub_bytes=$((packed_bytes - $(sh "$here/pack.sh" --compress "$elf" | wc -c)))
 
 # Sections that hold the program's own bytes: name, address, offset, size.
 # ELF has no section table left (drop_sections.sh); FULL has the same loaded
