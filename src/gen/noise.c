@@ -94,6 +94,7 @@ static int noise_dyadic_width(int width, int depth)
     return shrunk > 1 ? shrunk : 1;
 }
 
+#if MM_DEV
 /* High end of the depth-`depth` interval that starts at `low`. Only the
    uneven right-hand parts need walking: a power-of-two part halves
    regularly, so its intervals follow directly. */
@@ -113,6 +114,7 @@ static int noise_interval_end(int span, int low, int depth)
     }
     return hi;
 }
+#endif
 
 /* amplitude[j]: offset half-width for a point whose nearest set neighbour
    is 2^j .. 2^(j+1)-1 elements away. */
@@ -165,6 +167,11 @@ static int noise_bit_count(unsigned bits)
     return count;
 }
 
+/* The refinement as the manual above tells it, block by block: the
+   reference the fast walk below is tested against, bit for bit, and the
+   only one that reports each point (noise_generate_traced). Dev build
+   only: the intro needs the fast walk alone. */
+#if MM_DEV
 static void noise_fill(const noise_desc *desc, float *out, noise_trace_fn trace, void *user)
 {
     noise_grid grid;
@@ -257,21 +264,19 @@ static void noise_fill(const noise_desc *desc, float *out, noise_trace_fn trace,
         first_phase = 1;
     }
 }
+#endif
 
-
-/* ------------------------------------------------------------ 2-D and 3-D
+/* ------------------------------------------------------------ the fast walk
 
    The same refinement in the same order, with the same float operations
    in the same order, so the arrays are bit for bit noise_fill's; only the
    bookkeeping is cheaper. At a depth an axis' intervals are a few runs of
    equal width (the regular power-of-two parts, then the uneven rest, then
    a non-wrapping axis' zero-width far end), listed once per depth instead
-   of walked per block; how a run's intervals split is worked out once per
-   run; the midway sets of each phase are a fixed list. A 2-D grid is a
-   3-D one whose third axis is one element long: that axis never splits,
-   so no point or draw is added. */
+   of walked per block, and how a run's intervals split is worked out once
+   per run. The intro runs only this walk (for every number of axes): the
+   release has no copy of noise_fill. */
 
-#define NOISE_FAST_DIMS 3
 /* Runs of an axis at one depth: one per level of the uneven spine, the
    rest and the far end. */
 #define NOISE_MAX_RUNS (NOISE_MAX_OCTAVES + 2)
@@ -318,7 +323,7 @@ typedef struct noise_span {
     const noise_cut *cut;  /* 0 when it does not split */
 } noise_span;
 
-static inline noise_span noise_span_at(const noise_run *run, int i, int size)
+static noise_span noise_span_at(const noise_run *run, int i, int size)
 {
     int lo = run->lo + i * run->width, hi = lo + run->width;
     if (!run->splits)
@@ -327,102 +332,107 @@ static inline noise_span noise_span_at(const noise_run *run, int i, int size)
 }
 
 /* Sets the point midway on the axes of `midway` and at the block's low
-   end on the others, exactly as noise_fill does. */
-static inline void noise_set_point(float *out, unsigned midway, const noise_span *span, const ptrdiff_t *stride,
-                                   const float *amplitude, rng_state *rng)
+   end on the others, exactly as noise_fill does (midway 0: a random
+   corner). */
+static void noise_set_point(float *out, unsigned midway, const noise_span *span, const ptrdiff_t *stride, float range,
+                            const float *amplitude, rng_state *rng)
 {
     ptrdiff_t at = 0;
-    for (int axis = 0; axis < NOISE_FAST_DIMS; axis++)
+    for (int axis = 0; axis < NOISE_MAX_DIMS; axis++)
         at += (midway >> axis & 1 ? span[axis].mid : span[axis].lo) * stride[axis];
-    float sum = 0.0f, weight = 0.0f;
-    int nearest = NOISE_MAX_OCTAVES;
-    for (int axis = 0; axis < NOISE_FAST_DIMS; axis++) {
-        if (!(midway >> axis & 1))
-            continue;
-        const noise_cut *cut = span[axis].cut;
-        sum += out[at + (span[axis].lo - span[axis].mid) * stride[axis]] * cut->weight_below +
-               out[at + (span[axis].high - span[axis].mid) * stride[axis]] * cut->weight_above;
-        weight += cut->weight_below + cut->weight_above;
-        if (cut->octave < nearest)
-            nearest = cut->octave;
+    float mean = 0.0f, half_width = range;
+    if (midway) {
+        float sum = 0.0f, weight = 0.0f;
+        int nearest = NOISE_MAX_OCTAVES;
+        for (int axis = 0; axis < NOISE_MAX_DIMS; axis++) {
+            if (!(midway >> axis & 1))
+                continue;
+            const noise_cut *cut = span[axis].cut;
+            sum += out[at + (span[axis].lo - span[axis].mid) * stride[axis]] * cut->weight_below +
+                   out[at + (span[axis].high - span[axis].mid) * stride[axis]] * cut->weight_above;
+            weight += cut->weight_below + cut->weight_above;
+            if (cut->octave < nearest)
+                nearest = cut->octave;
+        }
+        mean = sum / weight;
+        half_width = amplitude[nearest];
     }
-    float half_width = amplitude[nearest];
-    out[at] = sum / weight + rng_float(rng, -half_width, half_width);
+    out[at] = mean + rng_float(rng, -half_width, half_width);
 }
 
-static void noise_fill_fast(const noise_desc *desc, const noise_grid *grid, float *out)
+static void noise_fill_fast(const noise_desc *desc, float *out)
 {
-    /* The midway sets of each phase, in noise_fill's order (ascending). */
-    static const unsigned phase_sets[NOISE_FAST_DIMS + 1][3] = {{0}, {1, 2, 4}, {3, 5, 6}, {7}};
-    static const int phase_set_count[NOISE_FAST_DIMS + 1] = {1, 3, 3, 1};
+    noise_grid grid;
+    noise_resolve(desc, &grid);
+    int dims = grid.dims;
+    unsigned every_axis_set = (1u << dims) - 1;
+    /* Axes past the last are one element long: they never split, so they
+       add no point, and every loop below has a fixed length. */
+    for (int axis = dims; axis < NOISE_MAX_DIMS; axis++) {
+        grid.size[axis] = 1;
+        grid.span[axis] = 0;
+        grid.stride[axis] = grid.stride[axis - 1] * grid.size[axis - 1];
+    }
     float range = desc->range > 0 ? desc->range : NOISE_DEFAULT_RANGE;
     float smoothing = desc->smoothing > 0 ? desc->smoothing : NOISE_DEFAULT_SMOOTHING;
     float amplitude[NOISE_MAX_OCTAVES];
-    noise_amplitudes(grid, range, smoothing, amplitude);
+    noise_amplitudes(&grid, range, smoothing, amplitude);
     rng_state rng;
     rng_seed(&rng, desc->seed);
 
-    /* The depth-0 blocks' corners (phase 0): every run start at depth 0. */
-    noise_run runs[NOISE_FAST_DIMS][NOISE_MAX_RUNS];
-    int run_count[NOISE_FAST_DIMS];
-    for (int axis = 0; axis < NOISE_FAST_DIMS; axis++)
-        run_count[axis] = noise_runs(grid->span[axis], grid->size[axis], 0, desc->weights, runs[axis]);
-    for (int z = 0; z < run_count[2]; z++)
-        for (int y = 0; y < run_count[1]; y++)
-            for (int x = 0; x < run_count[0]; x++) {
-                ptrdiff_t at = runs[0][x].lo + runs[1][y].lo * grid->stride[1] + runs[2][z].lo * grid->stride[2];
-                out[at] = 0.0f + rng_float(&rng, -range, range);
-            }
-
+    noise_run runs[NOISE_MAX_DIMS][NOISE_MAX_RUNS];
+    int run_count[NOISE_MAX_DIMS];
     for (int depth = 0;; depth++) {
         bool any_split = false;
-        for (int axis = 0; axis < NOISE_FAST_DIMS; axis++) {
-            run_count[axis] = noise_runs(grid->span[axis], grid->size[axis], depth, desc->weights, runs[axis]);
+        for (int axis = 0; axis < NOISE_MAX_DIMS; axis++) {
+            run_count[axis] = noise_runs(grid.span[axis], grid.size[axis], depth, desc->weights, runs[axis]);
             for (int r = 0; r < run_count[axis]; r++)
                 any_split |= runs[axis][r].splits;
         }
+        /* Phase 0, the random corners, once: at depth 0 every run is one
+           interval, so the blocks' low ends are the run starts. */
+        for (int phase = depth ? 1 : 0; phase <= dims; phase++) {
+            /* Every block, axis 0 fastest: run r[axis], interval i[axis]
+               of that run (every run has at least one). */
+            int r[NOISE_MAX_DIMS] = {0}, i[NOISE_MAX_DIMS] = {0};
+            noise_span span[NOISE_MAX_DIMS];
+            /* The phase's midway sets, in noise_fill's order (ascending). */
+            unsigned sets[1u << NOISE_MAX_DIMS];
+            int set_count = 0;
+            for (unsigned midway = 0; midway <= every_axis_set; midway++)
+                if (noise_bit_count(midway) == phase)
+                    sets[set_count++] = midway;
+            unsigned splitting = 0;
+            int axis = NOISE_MAX_DIMS - 1;
+            for (;;) {
+                /* The spans from the axis that moved down to axis 0. */
+                for (; axis >= 0; axis--) {
+                    span[axis] = noise_span_at(&runs[axis][r[axis]], i[axis], grid.size[axis]);
+                    splitting = span[axis].cut ? splitting | 1u << axis : splitting & ~(1u << axis);
+                }
+                for (int set = 0; set < set_count; set++)
+                    if (!(sets[set] & ~splitting))
+                        noise_set_point(out, sets[set], span, grid.stride, range, amplitude, &rng);
+                for (axis = 0; axis < NOISE_MAX_DIMS; axis++) {
+                    if (++i[axis] < runs[axis][r[axis]].count)
+                        break;
+                    i[axis] = 0;
+                    if (++r[axis] < run_count[axis])
+                        break;
+                    r[axis] = 0;
+                }
+                if (axis == NOISE_MAX_DIMS)
+                    break;
+            }
+        }
         if (!any_split)
             break;
-        for (int phase = 1; phase <= grid->dims; phase++) {
-            noise_span span[NOISE_FAST_DIMS];
-            for (int rz = 0; rz < run_count[2]; rz++)
-                for (int iz = 0; iz < runs[2][rz].count; iz++) {
-                    span[2] = noise_span_at(&runs[2][rz], iz, grid->size[2]);
-                    for (int ry = 0; ry < run_count[1]; ry++)
-                        for (int iy = 0; iy < runs[1][ry].count; iy++) {
-                            span[1] = noise_span_at(&runs[1][ry], iy, grid->size[1]);
-                            for (int rx = 0; rx < run_count[0]; rx++)
-                                for (int ix = 0; ix < runs[0][rx].count; ix++) {
-                                    span[0] = noise_span_at(&runs[0][rx], ix, grid->size[0]);
-                                    unsigned splitting = (span[0].cut ? 1u : 0) | (span[1].cut ? 2u : 0) |
-                                                         (span[2].cut ? 4u : 0);
-                                    for (int set = 0; set < phase_set_count[phase]; set++) {
-                                        unsigned midway = phase_sets[phase][set];
-                                        if (!(midway & ~splitting))
-                                            noise_set_point(out, midway, span, grid->stride, amplitude, &rng);
-                                    }
-                                }
-                        }
-                }
-        }
     }
 }
 
 void noise_generate(const noise_desc *desc, float *out)
 {
-    noise_grid grid;
-    noise_resolve(desc, &grid);
-    if (grid.dims != 2 && grid.dims != 3) {
-        noise_fill(desc, out, 0, 0);
-        return;
-    }
-    /* A 2-D grid gets a third axis one element long. */
-    if (grid.dims == 2) {
-        grid.size[2] = 1;
-        grid.span[2] = 0;
-        grid.stride[2] = grid.stride[1] * grid.size[1];
-    }
-    noise_fill_fast(desc, &grid, out);
+    noise_fill_fast(desc, out);
 }
 
 #if MM_DEV
@@ -430,9 +440,7 @@ void noise_generate_nd(const noise_desc *desc, float *out)
 {
     noise_fill(desc, out, 0, 0);
 }
-#endif
 
-#if MM_DEV
 void noise_generate_traced(const noise_desc *desc, float *out, noise_trace_fn trace, void *user)
 {
     noise_fill(desc, out, trace, user);

@@ -105,9 +105,10 @@ void noise_normalize(float *values, size_t count, float lo, float hi);
 typedef void (*noise_trace_fn)(void *user, size_t index, float neighbour_mean);
 
 #if MM_DEV
-/* The general N-dimensional refinement that noise_generate runs for 1 and
-   4 dimensions (2 and 3 have their own faster paths with the same
-   output, bit for bit). Dev build only: for tests and the benchmark. */
+/* The general N-dimensional refinement walked block by block, as the
+   manual tells it: noise_generate's faster walk gives the same output,
+   bit for bit, for every number of axes. Dev build only: for tests and
+   the benchmark. */
 void noise_generate_nd(const noise_desc *desc, float *out);
 
 /* noise_generate that also reports every element it sets. Dev build only. */

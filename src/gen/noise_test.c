@@ -151,12 +151,14 @@ static void noise_fills_odd_shapes_in_2d_3d_and_4d(void **state)
         }
 }
 
-/* The 2-D and 3-D paths of noise_generate against the general N-D
-   refinement: every shape, wrap setting, seed and weighting must give the
+/* noise_generate's walk against the general N-D refinement, in 1 to 4
+   dimensions: every shape, wrap setting, seed and weighting must give the
    same floats, bit for bit (memcmp, not a tolerance). */
-static void noise_2d_and_3d_paths_match_the_general_one_bit_for_bit(void **state)
+static void noise_fast_walk_matches_the_general_one_bit_for_bit(void **state)
 {
     static const int shapes[][NOISE_MAX_DIMS] = {
+        { 1 },         { 2 },        { 3 },        { 16 },        { 17 },       { 70 },      { 257 },
+        { 3, 4, 5, 2 }, { 2, 2, 2, 2 }, { 5, 1, 3, 4 }, { 9, 3, 2, 5 },
         { 2, 2 },      { 5, 4 },     { 1, 7 },     { 7, 1 },      { 16, 16 },   { 17, 33 },  { 100, 3 },
         { 257, 65 },   { 1000, 3 },  { 64, 48 },   { 4, 4, 4 },   { 7, 3, 5 },  { 9, 1, 2 }, { 1, 1, 1 },
         { 16, 17, 5 }, { 33, 6, 12 }, { 64, 64, 8 }, { 1, 30, 30 },
@@ -172,9 +174,9 @@ static void noise_2d_and_3d_paths_match_the_general_one_bit_for_bit(void **state
         assert_non_null(general);
         for (size_t i = 0; i < count + 2 * GUARD_ELEMENTS; i++)
             guarded[i] = NAN;
-        for (unsigned wrap_mask = 0; wrap_mask < 8; wrap_mask++)
+        for (unsigned wrap_mask = 0; wrap_mask < 16; wrap_mask++)
             for (int variant = 0; variant < 4; variant++) {
-                for (int axis = 0; axis < 3; axis++)
+                for (int axis = 0; axis < NOISE_MAX_DIMS; axis++)
                     desc.wrap[axis] = wrap_mask >> axis & 1;
                 desc.seed = (uint64_t)(s * 977 + wrap_mask * 13 + (unsigned)variant);
                 desc.weights = variant & 1 ? NOISE_WEIGHTS_THESIS : NOISE_WEIGHTS_DISTANCE;
@@ -183,8 +185,8 @@ static void noise_2d_and_3d_paths_match_the_general_one_bit_for_bit(void **state
                 noise_generate(&desc, fast);
                 noise_generate_nd(&desc, general);
                 if (memcmp(fast, general, count * sizeof *fast) != 0)
-                    fail_msg("shape %zu (%dx%dx%d) wrap %u variant %d differs", s, shapes[s][0], shapes[s][1],
-                             shapes[s][2], wrap_mask, variant);
+                    fail_msg("shape %zu (%dx%dx%dx%d) wrap %u variant %d differs", s, shapes[s][0], shapes[s][1],
+                             shapes[s][2], shapes[s][3], wrap_mask, variant);
             }
         for (size_t i = 0; i < GUARD_ELEMENTS; i++) {
             assert_true(isnan(guarded[i]));
@@ -465,7 +467,7 @@ int main(void)
         cmocka_unit_test(noise_count_applies_defaults),
         cmocka_unit_test(noise_fills_every_1d_size_from_1_to_70),
         cmocka_unit_test(noise_fills_odd_shapes_in_2d_3d_and_4d),
-        cmocka_unit_test(noise_2d_and_3d_paths_match_the_general_one_bit_for_bit),
+        cmocka_unit_test(noise_fast_walk_matches_the_general_one_bit_for_bit),
         cmocka_unit_test(noise_tiles_seamlessly),
         cmocka_unit_test(noise_larger_smoothing_is_smoother),
         cmocka_unit_test(noise_range_scales_the_values),
