@@ -18,7 +18,7 @@ static int unpack(void **state)
     snprintf(elf_path, sizeof elf_path, "%s/unpacked", test_scratch_dir());
     test_run_command(&run,
                      "r=%s/missing-mesh; n=$(sed -n 's/.*tail -n +\\([0-9]*\\).*/\\1/p' \"$r\" | head -n 1); "
-                     "o=$(sed -n 's/.*| $u \\(.*\\) >\"$f\".*/\\1/p' \"$r\" | head -n 1); "
+                     "o=$(sed -n 's/.*|xz -d \\(.*\\) >\"$f\".*/\\1/p' \"$r\" | head -n 1); "
                      "tail -n +$n \"$r\" | xz -dc $o >%s",
                      test_build_dir(), elf_path);
     static char head[8];
