@@ -16,8 +16,11 @@ lzma=lc=4,pb=0
 format="-Fraw --x86 --lzma1=$lzma"
 # A 1 MiB dictionary, larger than the ELF, compresses as well as preset 9e's 64 MiB
 # and needs a hundredth of the memory.
-# The bt3 match finder finds a few better matches here than bt4 (-17).
-compress() { xz -Fraw --x86 --lzma1=preset=9e,$lzma,dict=1MiB,mf=bt3 -c "$1"; }
+# The match finder and the length at which it stops looking for a longer
+# match, measured over bt2/bt3/bt4 and nice 48..273 on the release ELF: the
+# two-byte hash with 128 finds a few better matches (-70 against bt3 with
+# preset 9e's 273; the best pair moves by tens of bytes as the code changes).
+compress() { xz -Fraw --x86 --lzma1=preset=9e,$lzma,dict=1MiB,mf=bt2,nice=128 -c "$1"; }
 if [ "$1" = --compress ]; then
     compress "$2"
     exit
