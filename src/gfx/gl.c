@@ -12,6 +12,14 @@ bool gl_load(gl_proc_lookup get_proc)
 }
 #else
 
+/* The dev-only entry points are the others' in the dev build and absent
+ * from the release (see gl_functions.h). */
+#if MM_DEV
+#define GL_DEV_FUNCTION(type, name) GL_FUNCTION(type, name)
+#else
+#define GL_DEV_FUNCTION(type, name)
+#endif
+
 #define GL_FUNCTION(type, name) type name;
 #include "gfx/gl_functions.h"
 #undef GL_FUNCTION

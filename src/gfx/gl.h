@@ -37,8 +37,10 @@ typedef void *(*gl_proc_lookup)(const char *name);
 #define GL_SHADER_PRELUDE "#version 330 core\n"
 
 #define GL_FUNCTION(type, name) extern type name;
+#define GL_DEV_FUNCTION(type, name) extern type name;
 #include "gfx/gl_functions.h"
 #undef GL_FUNCTION
+#undef GL_DEV_FUNCTION
 #endif
 
 /* Loads every entry point and checks the context is at least 3.3 (ES 3.0
