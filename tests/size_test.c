@@ -98,6 +98,26 @@ static void packed_costs_per_module_add_up_to_the_packed_size(void **state)
     assert_true(labs(packed_sum - packed_bytes) * 20 <= packed_bytes);
 }
 
+/* The stub's row is the shell script a user's sh reads: every byte before
+ * the line where its `tail -n +N` starts the payload. */
+static void report_counts_the_whole_stub(void **state)
+{
+    const char *build = test_build_dir();
+    char packed[512];
+    snprintf(packed, sizeof packed, "%s/missing-mesh", build);
+    test_run_command(&run, report_command, packed, build, build, 1L << 30, build);
+    assert_int_equal(run.status, 0);
+    const char *row = strstr(run.out, "shell stub");
+    assert_non_null(row);
+    long reported = atol(row + strlen("shell stub"));
+    static test_run script;
+    test_run_command(&script, "n=$(sed -n 's/.*tail -n +\\([0-9]*\\).*/\\1/p' %s | head -n 1); head -n $((n - 1)) %s | wc -c",
+                     packed, packed);
+    assert_int_equal(script.status, 0);
+    assert_true(atol(script.out) > 100);
+    assert_int_equal(reported, atol(script.out));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -106,6 +126,7 @@ int main(void)
         cmocka_unit_test(make_release_gates_on_the_ledger),
         cmocka_unit_test(size_gate_fails_a_release_over_its_limit),
         cmocka_unit_test(packed_costs_per_module_add_up_to_the_packed_size),
+        cmocka_unit_test(report_counts_the_whole_stub),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }
