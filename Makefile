@@ -61,10 +61,13 @@ REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
 	-fno-pie -fvisibility=hidden -fmerge-all-constants -fno-plt -fno-math-errno
-# Sections sorted by name sit by module prefix, which packs better (-43).
+# Sections stay in the order link-time optimisation writes them: sorted by
+# name they packed 43 bytes smaller when first measured, 39 larger after the
+# noise and stub changes (such orderings move by tens of bytes as code
+# changes; docs/SIZE.md).
 REL_LINK := $(REL_OPT) -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
-	-Wl,--sort-section=name -Wl,--no-eh-frame-hdr -Wl,--version-script=tools/pack/no_exports.ver
+	-Wl,--no-eh-frame-hdr -Wl,--version-script=tools/pack/no_exports.ver
 REL_LDFLAGS := $(REL_LINK) -Wl,-Map,$(BUILD)/rel/missing-mesh.map
 # The dev program built with the release's compiler and linker flags: its
 # stills and WAV must equal the plain dev build's (tests/release_flags_test).
