@@ -99,8 +99,10 @@ BENCH_SRC  := $(wildcard bench/*.c)
 SHADERS   := $(sort $(wildcard src/gfx/shaders/*.glsl))
 GRADIENTS := $(sort $(wildcard assets/gradients/*.ggr))
 FONT_SRC  := $(wildcard assets/font/font.pbm)
-# Narration sources checked against the font's character set at build time.
+# Narration sources checked against the font's character set at build time;
+# the release shows all but the translations (NAME_cs.h), in its ASCII glyphs.
 TEXT_SRC  := $(wildcard src/story/*text*.h)
+RELEASE_TEXT_SRC := $(filter-out %_cs.h,$(TEXT_SRC))
 
 GEN := $(BUILD)/gen/shaders.h
 ifneq ($(GRADIENTS),)
@@ -146,7 +148,8 @@ $(BUILD)/gen/song_data.h: $(BUILD)/tools/song2c $(SONG_SRC)
 
 $(BUILD)/gen/font_data.h: $(BUILD)/tools/font2c $(FONT_SRC) assets/font/charset.txt $(TEXT_SRC)
 	@mkdir -p $(dir $@)
-	$(BUILD)/tools/font2c -o $@ --charset assets/font/charset.txt $(FONT_SRC) $(if $(TEXT_SRC),--check $(TEXT_SRC))
+	$(BUILD)/tools/font2c -o $@ --charset assets/font/charset.txt $(FONT_SRC) $(if $(TEXT_SRC),--check $(TEXT_SRC)) \
+		$(if $(RELEASE_TEXT_SRC),--release-check $(RELEASE_TEXT_SRC))
 
 # ---------------------------------------------------------------- tools (host programs)
 # tools/common/ is what the converters share (a line reader, FILE:LINE

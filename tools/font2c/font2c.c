@@ -569,7 +569,7 @@ static bool font2c_read_escape(const char **cursor, int *line, font2c_literal *l
 /* One error a literal, for its first unsupported character: a caption typed
  * in lowercase would otherwise drown the build log in one line a letter. */
 static int font2c_check_literal(const char *path, const font2c_literal *literal, const font2c_font *font,
-                                FILE *err)
+                                bool release, FILE *err)
 {
     int unsupported = 0, first_line = 0;
     uint32_t first = 0;
@@ -579,6 +579,12 @@ static int font2c_check_literal(const char *path, const font2c_literal *literal,
                                         (size_t)(literal->length - i), &codepoint);
         if (length == 0) {
             tool_say_at(err, path, literal->line[i], "invalid UTF-8 in a string literal\n");
+            return 1;
+        }
+        if (release && codepoint != '\n' && codepoint >= FONT2C_RELEASE_LIMIT) {
+            tool_say_at(err, path, literal->line[i],
+                        "character %s is not in the release's font (only the dev build has the glyphs past ASCII)\n",
+                        font2c_describe(codepoint, (char[32]){0}, 32));
             return 1;
         }
         if (codepoint != '\n' && font2c_find_glyph(font, codepoint) < 0 && unsupported++ == 0) {
@@ -606,7 +612,7 @@ static int font2c_check_literal(const char *path, const font2c_literal *literal,
 
 /* A small C lexer: enough to find string literals while skipping comments,
  * character constants and #include file names. */
-int font2c_check_source(const char *path, const font2c_font *font, FILE *err)
+int font2c_check_source(const char *path, const font2c_font *font, bool release, FILE *err)
 {
     char *text = font2c_read_file(path, NULL, err);
     if (!text)
@@ -682,7 +688,7 @@ int font2c_check_source(const char *path, const font2c_font *font, FILE *err)
                 free(text);
                 return errors + 1;
             }
-            errors += font2c_check_literal(path, &literal, font, err);
+            errors += font2c_check_literal(path, &literal, font, release, err);
         } else {
             p++;
         }
@@ -692,6 +698,20 @@ int font2c_check_source(const char *path, const font2c_font *font, FILE *err)
 }
 
 /* ---------------------------------------------------------------- output */
+
+/* Before sorted glyph i (or past the last): opens the dev-only part of a
+ * table at the first glyph past ASCII and closes it after the last. The
+ * release's tables keep their length, so the atlas keeps its layout; its
+ * cells past ASCII stay blank. */
+static void font2c_release_guard(FILE *out, const font2c_font *font, const int *order, int i)
+{
+    bool dev_only = i < font->glyph_count && font->codepoint[order[i]] >= FONT2C_RELEASE_LIMIT;
+    bool previous_dev_only = i > 0 && font->codepoint[order[i - 1]] >= FONT2C_RELEASE_LIMIT;
+    if (dev_only && !previous_dev_only)
+        fprintf(out, "#if MM_DEV /* past ASCII: the dev build's --lang only; blank in the release */\n");
+    if (!dev_only && previous_dev_only)
+        fprintf(out, "#endif\n");
+}
 
 int font2c_write_header(const char *path, const font2c_font *font, const char *pbm_path, FILE *err)
 {
@@ -719,19 +739,23 @@ int font2c_write_header(const char *path, const font2c_font *font, const char *p
     previous = 0;
     for (int i = 0; i < font->glyph_count; i++) {
         uint32_t codepoint = font->codepoint[order[i]];
+        font2c_release_guard(out, font, order, i);
         fprintf(out, "    %3u, /* %s */\n", (unsigned)(codepoint - previous),
                 font2c_describe(codepoint, shown, sizeof shown));
         previous = codepoint;
     }
+    font2c_release_guard(out, font, order, font->glyph_count);
     fprintf(out, "};\n\n/* Glyph g, row y (0 = top): bit x is pixel (x, y), 1 = ink. */\n"
                  "static const unsigned char font_data_rows[FONT_DATA_GLYPH_COUNT * "
                  "FONT_DATA_CELL_H] = {\n");
     for (int i = 0; i < font->glyph_count; i++) {
+        font2c_release_guard(out, font, order, i);
         fprintf(out, "    /* %-14s */", font2c_describe(font->codepoint[order[i]], shown, sizeof shown));
         for (int y = 0; y < FONT2C_CELL_H; y++)
             fprintf(out, " 0x%02X,", font->rows[order[i]][y]);
         fputc('\n', out);
     }
+    font2c_release_guard(out, font, order, font->glyph_count);
     fprintf(out, "};\n#endif\n");
     bool failed = ferror(out) != 0;
     failed |= fclose(out) != 0;
@@ -746,22 +770,32 @@ int font2c_write_header(const char *path, const font2c_font *font, const char *p
 
 static void font2c_usage(FILE *err)
 {
-    fprintf(err, "usage: font2c -o OUT.h --charset CHARSET.txt FONT.pbm [--check FILE...]\n");
+    fprintf(err, "usage: font2c -o OUT.h --charset CHARSET.txt FONT.pbm [--check FILE...] "
+                 "[--release-check FILE...]\n");
 }
 
 int font2c_main(int argc, char **argv, FILE *err)
 {
     const char *out_path = NULL, *charset_path = NULL, *pbm_path = NULL;
-    int check_first = argc, check_count = 0;
+    /* Each file to check, and whether the release shows its text. */
+    const char *check_path[FONT2C_MAX_CHECKS];
+    bool check_release[FONT2C_MAX_CHECKS];
+    int check_count = 0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-o") == 0 && i + 1 < argc) {
             out_path = argv[++i];
         } else if (strcmp(argv[i], "--charset") == 0 && i + 1 < argc) {
             charset_path = argv[++i];
-        } else if (strcmp(argv[i], "--check") == 0) {
-            check_first = i + 1;
-            check_count = argc - check_first;
-            break;
+        } else if (strcmp(argv[i], "--check") == 0 || strcmp(argv[i], "--release-check") == 0) {
+            bool release = argv[i][2] == 'r';
+            for (; i + 1 < argc && strncmp(argv[i + 1], "--", 2) != 0; i++) {
+                if (check_count == FONT2C_MAX_CHECKS) {
+                    fprintf(err, "font2c: more than %d files to check\n", FONT2C_MAX_CHECKS);
+                    return 1;
+                }
+                check_path[check_count] = argv[i + 1];
+                check_release[check_count++] = release;
+            }
         } else if (argv[i][0] != '-' && !pbm_path) {
             pbm_path = argv[i];
         } else {
@@ -780,7 +814,7 @@ int font2c_main(int argc, char **argv, FILE *err)
     if (errors == 0)
         errors = font2c_read_pbm(pbm_path, &font, err);
     for (int i = 0; errors == 0 && i < check_count; i++)
-        errors += font2c_check_source(argv[check_first + i], &font, err);
+        errors += font2c_check_source(check_path[i], &font, check_release[i], err);
 
     /* Written beside the target and renamed, so that a reader never sees half
      * a header; on failure an older header goes too, so that a failed build

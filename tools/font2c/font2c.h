@@ -1,7 +1,8 @@
 /* font2c.h — build-time converter of the bitmap font into C data.
  *
  *     font2c -o build/gen/font_data.h --charset assets/font/charset.txt \
- *            assets/font/font.pbm [--check src/story/text.h ...]
+ *            assets/font/font.pbm [--check src/story/text.h ...] \
+ *            [--release-check src/story/text.h ...]
  *
  * Reads the font image (a plain P1 PBM, a grid of 6x12 cells) and the
  * character set (which character each cell holds, format described at the top
@@ -30,6 +31,11 @@
  *     story_text.h:12: unsupported character 'e' (U+0065); the font has
  *     capitals only, write 'E' (U+0045) (and 9 more in this string)
  *
+ * --release-check FILE...: the same, and the text is one the release shows:
+ * its characters must also be ASCII. The tables list the glyphs past ASCII
+ * (the Czech capitals, for the dev build's --lang cs) inside #if MM_DEV, so
+ * the release's tables keep their length with those cells blank.
+ *
  * Lowercase is an error, not mapped to capitals: the font, like the
  * thesis', has capitals only, and the caption table should read as it will
  * appear on screen.
@@ -41,6 +47,7 @@
 #ifndef FONT2C_H
 #define FONT2C_H
 
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 
@@ -50,6 +57,10 @@
 #define FONT2C_INK_W 5 /* columns 0..4; column 5 is the letter gap */
 #define FONT2C_MAX_GLYPHS 256
 #define FONT2C_MAX_STEP 255 /* the step table stores one byte a glyph */
+/* The release carries the glyphs below this codepoint (ASCII): it shows the
+ * English narration and screens only. */
+#define FONT2C_RELEASE_LIMIT 0x80
+#define FONT2C_MAX_CHECKS 64
 
 typedef struct font2c_font {
     int glyph_count;
@@ -64,7 +75,9 @@ typedef struct font2c_font {
 int font2c_read_charset(const char *path, font2c_font *font, FILE *err);
 /* Needs the charset read first: it fixes the grid the image must have. */
 int font2c_read_pbm(const char *path, font2c_font *font, FILE *err);
-int font2c_check_source(const char *path, const font2c_font *font, FILE *err);
+/* release: the release shows the file's text, so its characters must also be
+ * among the glyphs the release carries (below FONT2C_RELEASE_LIMIT). */
+int font2c_check_source(const char *path, const font2c_font *font, bool release, FILE *err);
 int font2c_write_header(const char *path, const font2c_font *font, const char *pbm_path, FILE *err);
 
 /* The whole command line; returns the exit status (0 or 1). */

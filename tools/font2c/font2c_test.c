@@ -62,8 +62,9 @@ static int font2c_test_teardown(void **state)
     return rmdir(font2c_test_directory);
 }
 
-/* Runs font2c -o TMP/font_data.h --charset CHARSET PBM [--check FILES...]. */
-static void font2c_test_convert(font2c_test_run *run, const char *charset, const char *pbm, const char *check)
+/* Runs font2c -o TMP/font_data.h --charset CHARSET PBM [OPTION FILE]. */
+static void font2c_test_convert_with(font2c_test_run *run, const char *charset, const char *pbm, const char *option,
+                                     const char *check)
 {
     char charset_path[512], pbm_path[512], check_path[512];
     font2c_test_path(charset_path, sizeof charset_path, charset);
@@ -73,7 +74,7 @@ static void font2c_test_convert(font2c_test_run *run, const char *charset, const
     int argc = 6;
     if (check) {
         font2c_test_path(check_path, sizeof check_path, check);
-        argv[argc++] = "--check";
+        argv[argc++] = (char *)option;
         argv[argc++] = check_path;
     }
     FILE *err = tmpfile();
@@ -95,6 +96,12 @@ static void font2c_test_convert(font2c_test_run *run, const char *charset, const
         run->out_text[out_length] = '\0';
         fclose(out);
     }
+}
+
+/* The same with --check. */
+static void font2c_test_convert(font2c_test_run *run, const char *charset, const char *pbm, const char *check)
+{
+    font2c_test_convert_with(run, charset, pbm, "--check", check);
 }
 
 static void font2c_test_leave_stale_output(void)
@@ -143,6 +150,42 @@ static void font2c_check_accepts_czech_capitals_and_escapes(void **state)
     assert_string_equal(run.messages, "");
     assert_int_equal(run.status, 0);
     assert_true(run.out_exists);
+    font2c_test_free(&run);
+}
+
+/* The release shows no translation: its text must do with ASCII. */
+static void font2c_release_check_rejects_a_letter_past_ascii(void **state)
+{
+    font2c_test_run run = {0};
+    font2c_test_leave_stale_output();
+    font2c_test_convert_with(&run, "assets/font/charset.txt", "assets/font/font.pbm", "--release-check",
+                             "tools/font2c/testdata/captions_czech.h");
+    font2c_test_expect_failure(&run, "is not in the release's font");
+    font2c_test_free(&run);
+}
+
+/* Both tables list the Czech capitals (U+00C1 to U+017D) inside #if MM_DEV
+ * and every ASCII glyph ('_', U+005F, sorts last) before it. */
+static void font2c_keeps_the_glyphs_past_ascii_out_of_the_release(void **state)
+{
+    font2c_test_run run = {0};
+    font2c_test_convert(&run, "assets/font/charset.txt", "assets/font/font.pbm", NULL);
+    assert_int_equal(run.status, 0);
+    const char *table = run.out_text;
+    for (int t = 0; t < 2; t++) {
+        table = strstr(table, "static const unsigned char font_data_");
+        assert_non_null(table);
+        const char *dev = strstr(table, "#if MM_DEV");
+        assert_non_null(dev);
+        const char *end = strstr(dev, "#endif");
+        assert_non_null(end);
+        const char *last_ascii = strstr(table, "U+005F"), *first_czech = strstr(table, "U+00C1");
+        const char *last_czech = strstr(table, "U+017D");
+        assert_true(last_ascii && last_ascii < dev);
+        assert_true(first_czech && first_czech > dev && first_czech < end);
+        assert_true(last_czech && last_czech > dev && last_czech < end);
+        table = end;
+    }
     font2c_test_free(&run);
 }
 
@@ -270,6 +313,8 @@ int main(void)
         cmocka_unit_test(font2c_check_accepts_czech_capitals_and_escapes),
         cmocka_unit_test(font2c_check_rejects_lowercase_on_its_line_and_names_the_capital),
         cmocka_unit_test(font2c_check_rejects_a_letter_the_font_lacks),
+        cmocka_unit_test(font2c_release_check_rejects_a_letter_past_ascii),
+        cmocka_unit_test(font2c_keeps_the_glyphs_past_ascii_out_of_the_release),
         cmocka_unit_test(font2c_check_reads_escapes_before_judging),
         cmocka_unit_test(font2c_accepts_a_valid_tiny_font),
         cmocka_unit_test(font2c_rejects_an_image_of_the_wrong_size),
