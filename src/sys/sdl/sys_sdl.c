@@ -115,6 +115,7 @@ void sys_swap(void)
     SDL_GL_SwapWindow(sys.window);
 }
 
+#if MM_DEV
 static sys_key sys_key_from_sdl(SDL_Keycode code)
 {
     switch (code) {
@@ -130,6 +131,7 @@ static sys_key sys_key_from_sdl(SDL_Keycode code)
     default: return SYS_KEY_NONE;
     }
 }
+#endif
 
 sys_input sys_poll(void)
 {
@@ -138,11 +140,14 @@ sys_input sys_poll(void)
     while (!sys.quit_watched && SDL_PollEvent(&event)) {
         if (sys_quit_is_event(&event))
             input.quit = true;
+#if MM_DEV
+        /* The release reacts to no key but those that quit. */
         if (event.type != SDL_KEYDOWN)
             continue;
         sys_key key = sys_key_from_sdl(event.key.keysym.sym);
         if (key != SYS_KEY_NONE && input.key_count < SYS_MAX_KEYS_PER_POLL)
             input.keys[input.key_count++] = key;
+#endif
     }
     return input;
 }
