@@ -4,6 +4,8 @@
 
 #include <stddef.h>
 
+#include "config.h"
+
 #define FONT_DATA_IMPLEMENTATION
 #include "font_data.h"
 
@@ -38,7 +40,9 @@ const char *font_utf8_next(const char *s, uint32_t *codepoint)
 {
     const unsigned char *bytes = (const unsigned char *)s;
     uint32_t value = bytes[0];
-    if (value < 0x80) {
+    /* The release's texts are ASCII (the build's font2c --release-check
+     * makes sure) and so are its glyphs: a byte is a character. */
+    if (value < 0x80 || !MM_DEV) {
         *codepoint = value;
         return value ? s + 1 : s;
     }
