@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+#include "config.h"
+
 /* The bus rows of synth_player.bus. */
 enum { SONG_BUS_LEFT, SONG_BUS_RIGHT, SONG_BUS_DELAY, SONG_BUS_REVERB };
 /* The master's DC blocker: a one-pole high-pass at about 7 Hz, far below
@@ -169,9 +171,17 @@ void synth_player_init(synth_player *player, const song *s)
     synth_player_restart(player, 0);
 }
 
+#if MM_DEV
 void synth_player_mute(synth_player *player, uint32_t track_mask)
 {
     player->muted_tracks = track_mask;
+}
+#endif
+
+/* Only tests mute tracks: the release mixes every one. */
+static uint32_t synth_player_muted_tracks(const synth_player *player)
+{
+    return MM_DEV ? player->muted_tracks : 0;
 }
 
 void synth_player_render(synth_player *player, float *stereo, int frames)
@@ -189,7 +199,7 @@ void synth_player_render(synth_player *player, float *stereo, int frames)
             memset(player->bus[row], 0, (size_t)span * sizeof(float));
             /* Muted voices play into a bus nobody hears; it is cleared too so
                it cannot grow without bound. */
-            if (player->muted_tracks)
+            if (synth_player_muted_tracks(player))
                 memset(player->muted_bus[row], 0, (size_t)span * sizeof(float));
         }
         for (int i = 0; i < span; i++) {
@@ -213,7 +223,7 @@ void synth_player_render(synth_player *player, float *stereo, int frames)
             for (int lane = 0; lane < SONG_MAX_LANES; lane++)
                 if (player->voices[track][lane].active)
                     synth_voice_render(&player->voices[track][lane],
-                                       (player->muted_tracks >> track) & 1 ? &muted : &mix, span);
+                                       (synth_player_muted_tracks(player) >> track) & 1 ? &muted : &mix, span);
         synth_delay_process(&player->delay, mix.delay, mix.left, mix.right, span);
         synth_reverb_process(&player->reverb, mix.reverb, mix.left, mix.right, span);
         for (int i = 0; i < span; i++)

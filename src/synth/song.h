@@ -237,8 +237,10 @@ void synth_player_seek(synth_player *player, int64_t frame);
    to advance without output. */
 void synth_player_render(synth_player *player, float *stereo, int frames);
 
+#if MM_DEV
 /* Tracks whose bit is set in track_mask are left out of the mix from now
-   on (0 = all play). */
+   on (0 = all play). Dev build only (tests): the release mixes every track. */
 void synth_player_mute(synth_player *player, uint32_t track_mask);
+#endif
 
 #endif
