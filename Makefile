@@ -61,10 +61,13 @@ REL_CFLAGS := $(STD) $(WARN) $(INCLUDE) $(PKG_CFLAGS) $(REL_OPT) -DMM_DEV=0 -MMD
 	-ffunction-sections -fdata-sections -fno-asynchronous-unwind-tables \
 	-fno-unwind-tables -fno-stack-protector -fno-ident -fomit-frame-pointer \
 	-fno-pie -fvisibility=hidden -fmerge-all-constants -fno-plt -fno-math-errno
-# Sections sorted by name sit by module prefix, which packs better (-43).
+# Sections stay in the order link-time optimisation writes them: sorted by
+# name they packed 43 bytes smaller when first measured, 39 larger after the
+# noise and stub changes (such orderings move by tens of bytes as code
+# changes; docs/SIZE.md).
 REL_LINK := $(REL_OPT) -no-pie -Wl,--gc-sections -Wl,--build-id=none -Wl,-z,norelro \
 	-Wl,-z,noseparate-code -Wl,--hash-style=gnu -Wl,--as-needed -Wl,-O1 \
-	-Wl,--sort-section=name -Wl,--no-eh-frame-hdr -Wl,--version-script=tools/pack/no_exports.ver
+	-Wl,--no-eh-frame-hdr -Wl,--version-script=tools/pack/no_exports.ver
 REL_LDFLAGS := $(REL_LINK) -Wl,-Map,$(BUILD)/rel/missing-mesh.map
 # The dev program built with the release's compiler and linker flags: its
 # stills and WAV must equal the plain dev build's (tests/release_flags_test).
@@ -96,8 +99,10 @@ BENCH_SRC  := $(wildcard bench/*.c)
 SHADERS   := $(sort $(wildcard src/gfx/shaders/*.glsl))
 GRADIENTS := $(sort $(wildcard assets/gradients/*.ggr))
 FONT_SRC  := $(wildcard assets/font/font.pbm)
-# Narration sources checked against the font's character set at build time.
+# Narration sources checked against the font's character set at build time;
+# the release shows all but the translations (NAME_cs.h), in its ASCII glyphs.
 TEXT_SRC  := $(wildcard src/story/*text*.h)
+RELEASE_TEXT_SRC := $(filter-out %_cs.h,$(TEXT_SRC))
 
 GEN := $(BUILD)/gen/shaders.h
 ifneq ($(GRADIENTS),)
@@ -143,7 +148,8 @@ $(BUILD)/gen/song_data.h: $(BUILD)/tools/song2c $(SONG_SRC)
 
 $(BUILD)/gen/font_data.h: $(BUILD)/tools/font2c $(FONT_SRC) assets/font/charset.txt $(TEXT_SRC)
 	@mkdir -p $(dir $@)
-	$(BUILD)/tools/font2c -o $@ --charset assets/font/charset.txt $(FONT_SRC) $(if $(TEXT_SRC),--check $(TEXT_SRC))
+	$(BUILD)/tools/font2c -o $@ --charset assets/font/charset.txt $(FONT_SRC) $(if $(TEXT_SRC),--check $(TEXT_SRC)) \
+		$(if $(RELEASE_TEXT_SRC),--release-check $(RELEASE_TEXT_SRC))
 
 # ---------------------------------------------------------------- tools (host programs)
 # tools/common/ is what the converters share (a line reader, FILE:LINE

@@ -141,6 +141,26 @@ static void windows_packed_costs_per_module_add_up_to_the_packed_size(void **sta
     costs_add_up(&windows_report);
 }
 
+/* The stub's row is the shell script a user's sh reads: every byte before
+ * the line where its `tail -n +N` starts the payload. */
+static void report_counts_the_whole_stub(void **state)
+{
+    const char *build = test_build_dir();
+    char packed[512];
+    snprintf(packed, sizeof packed, "%s/missing-mesh", build);
+    test_run_command(&run, linux_report.command, packed, build, build, 1L << 30, build);
+    assert_int_equal(run.status, 0);
+    const char *row = strstr(run.out, "shell stub");
+    assert_non_null(row);
+    long reported = atol(row + strlen("shell stub"));
+    static test_run script;
+    test_run_command(&script, "n=$(sed -n 's/.*tail -n +\\([0-9]*\\).*/\\1/p' %s | head -n 1); head -n $((n - 1)) %s | wc -c",
+                     packed, packed);
+    assert_int_equal(script.status, 0);
+    assert_true(atol(script.out) > 100);
+    assert_int_equal(reported, atol(script.out));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -152,6 +172,7 @@ int main(void)
         cmocka_unit_test(make_release_gates_windows_on_the_ledger),
         cmocka_unit_test(windows_size_gate_fails_a_release_over_its_limit),
         cmocka_unit_test(windows_packed_costs_per_module_add_up_to_the_packed_size),
+        cmocka_unit_test(report_counts_the_whole_stub),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }
