@@ -15,7 +15,7 @@ typedef struct pixel_counts {
     double red;         /* the plane's livery */
     double magenta;     /* the missing-mesh checker */
     double green;       /* the falling ones and zeros */
-    double brown;       /* the narrator's jacket: red well above blue */
+    double brown;       /* a warm brown: red well above blue */
     double not_grey;    /* anything the studio background cannot be */
     double x, y;        /* where the not-grey pixels are: their centroid, 0..1 */
     double light;       /* mean luminance of the not-grey pixels, 0..255 */
@@ -158,9 +158,10 @@ static void check(const char *name, pixel_counts c)
         assert_true(SHARE(dark) > 0.001);      /* a trail of sooty puffs */
         assert_true(SHARE(red) < 0.0005);
     } else if (!strcmp(name, "narrator")) {
-        /* A figure in a brown jacket, falling, in the middle of its box. */
+        /* A figure in a warm (red to brown) jacket, falling, in the middle
+         * of its box. */
         check_framed(name, c, 0.02);
-        assert_true(SHARE(brown) > 0.015);
+        assert_true(SHARE(brown) + SHARE(red) > 0.015);
         assert_true(SHARE(dark) > 0.012);
     } else if (!strcmp(name, "digit-two")) {
         check_framed(name, c, 0.006);

@@ -13,10 +13,14 @@
 #include "sys/dev.h"
 
 /* Camera and light, with units. */
-#define FOG_DENSITY_PER_M 0.0022f
+#define FOG_DENSITY_PER_M 0.0008f
 #define CAMERA_ORBIT_RAD_S 0.12f      /* the --object studio camera */
 #define CAMERA_FOV_Y_RAD 0.9f
-#define SUN_DIRECTION vec3_make(-0.45f, 0.45f, -0.80f)
+/* A late-afternoon winter sun, 13 degrees up: long shadows, warm light. */
+#define SUN_DIRECTION vec3_make(-0.50f, 0.23f, -0.82f)
+#define SUN_COLOR vec3_make(3.2f, 2.24f, 1.34f)
+/* The --object studio: a plain white key light. */
+#define STUDIO_SUN_COLOR vec3_make(1.7f, 1.7f, 1.7f)
 #define BLIZZARD_FOG_COLOR vec3_make(0.86f, 0.88f, 0.91f)
 #define BLIZZARD_FOG_FACTOR 14.0f
 
@@ -190,10 +194,12 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
         .target = camera.target,
         .fov_y = CAMERA_FOV_Y_RAD,
         .sun_direction = vec3_normalize(SUN_DIRECTION),
+        .sun_color = SUN_COLOR,
         .zenith = vec3_lerp(vec3_make(beat->sky_zenith[0], beat->sky_zenith[1], beat->sky_zenith[2]), horizon,
                             world->blizzard * 0.8f),
         .horizon = horizon,
         .fog_density = FOG_DENSITY_PER_M * (1 + BLIZZARD_FOG_FACTOR * world->blizzard),
+        .grade = vec3_make(beat->grade[0], beat->grade[1], beat->grade[2]),
         .sky = true,
         .viewport = gfx_letterbox(width, height),
     };
@@ -238,11 +244,13 @@ void frame_draw_object(const film_gpu *gpu, const film_world *world, int object,
         /* Key light from above and to the left of the camera, so the side
          * the camera sees is lit wherever it is on its circle. */
         .sun_direction = vec3_normalize(vec3_make(sinf(orbit - 0.7f), 1.1f, cosf(orbit - 0.7f))),
+        .sun_color = STUDIO_SUN_COLOR,
         /* A neutral studio: grey above, lighter grey at the horizon, and
          * no fog to tint the object. */
         .zenith = vec3_make(0.32f, 0.33f, 0.35f),
         .horizon = vec3_make(0.62f, 0.63f, 0.65f),
         .fog_density = 0,
+        .grade = vec3_make(1, 1, 1),
         .sky = true,
         .viewport = gfx_letterbox(width, height),
     };

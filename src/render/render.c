@@ -15,11 +15,11 @@
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
         detail, detail_per_m, detail_amount, detail_offset, detail_terrain, surface, surface_amount,
-        shadow_map, shadow_texel;
+        shadow_map, shadow_texel, grade, sun_color;
 } render_lit_uniforms;
 
 typedef struct render_sky_uniforms {
-    GLint ray_forward, ray_right, ray_up, sun_direction, zenith, horizon;
+    GLint ray_forward, ray_right, ray_up, sun_direction, zenith, horizon, grade, sun_color;
 } render_sky_uniforms;
 
 /* What the points and the glyphs share, first in both: the camera, the
@@ -66,8 +66,8 @@ static struct {
 #define RENDER_LIT_NAMES                                                                                          \
     "u_view_projection\0u_model\0u_shadow_matrix\0u_sun_direction\0u_camera\0u_horizon\0u_tint\0"              \
     "u_fog_density\0u_unlit\0u_detail\0u_detail_per_m\0u_detail_amount\0u_detail_offset\0u_detail_terrain\0"    \
-    "u_surface\0u_surface_amount\0u_shadow_map\0u_shadow_texel"
-#define RENDER_SKY_NAMES "u_ray_forward\0u_ray_right\0u_ray_up\0u_sun_direction\0u_zenith\0u_horizon"
+    "u_surface\0u_surface_amount\0u_shadow_map\0u_shadow_texel\0u_grade\0u_sun_color"
+#define RENDER_SKY_NAMES "u_ray_forward\0u_ray_right\0u_ray_up\0u_sun_direction\0u_zenith\0u_horizon\0u_grade\0u_sun_color"
 #define RENDER_POINTS_NAMES \
     "u_view_projection\0u_camera\0u_horizon\0u_fog_density\0u_color\0u_pixels_per_metre_at_1m"
 #define RENDER_GLYPH_NAMES "u_view_projection\0u_camera\0u_horizon\0u_fog_density\0u_color\0u_atlas"
@@ -295,6 +295,8 @@ static void render_draw_sky(void)
     glUniform3fv(u->sun_direction, 1, &f->sun_direction.x);
     glUniform3fv(u->zenith, 1, &f->zenith.x);
     glUniform3fv(u->horizon, 1, &f->horizon.x);
+    glUniform3fv(u->grade, 1, &f->grade.x);
+    glUniform3fv(u->sun_color, 1, &f->sun_color.x);
     glBindVertexArray(render.empty_vertex_array);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -330,6 +332,8 @@ void render_color_pass(void)
     glUniform1i(u->surface, 1);
     glUniform1i(u->shadow_map, 2);
     glUniform1f(u->shadow_texel, 1.0f / RENDER_SHADOW_MAP_SIZE);
+    glUniform3fv(u->grade, 1, &f->grade.x);
+    glUniform3fv(u->sun_color, 1, &f->sun_color.x);
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, render.shadow_texture);
 }

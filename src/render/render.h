@@ -59,8 +59,10 @@ typedef struct render_frame {
     vec3 eye, target;
     float fov_y;                /* radians */
     vec3 sun_direction;         /* towards the sun */
+    vec3 sun_color;             /* its light on a surface facing it (linear, may exceed 1) */
     vec3 zenith, horizon;       /* sky colours; the horizon is also the fog */
     float fog_density;          /* per metre */
+    vec3 grade;                 /* colour grade: a gain per channel, 1 = none */
     bool sky;                   /* false: clear to the horizon colour instead */
     gfx_viewport viewport;      /* where the picture goes in the framebuffer */
 } render_frame;

@@ -38,7 +38,7 @@
 static const float bush_bark_color[4] = {0.15f, 0.11f, 0.09f, 1.0f};
 static const float bush_frost_color[4] = {0.86f, 0.90f, 0.95f, 1.0f};
 #define BUSH_FROST_ON_TOP 0.7f  /* frost on a face pointing straight up */
-#define BUSH_FROST_AT_TIP 0.35f /* extra frost at a branch's tip */
+#define BUSH_FROST_AT_TIP 0.6f /* extra frost at a branch's tip */
 
 #define BUSH_TWO_PI (2.0f * MM_PI)
 

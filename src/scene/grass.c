@@ -111,9 +111,14 @@ static void grass_build_blade(rng_state *rng, vec3 position, geometry *g)
         if (face.y < 0)
             face = vec3_scale(face, -1);
         vec3 normal = vec3_normalize(vec3_add(face, vec3_make(0, GRASS_NORMAL_UP_WEIGHT, 0)));
-        float color[4] = {GRASS_ROOT_R + (GRASS_TIP_R - GRASS_ROOT_R) * along,
-                          GRASS_ROOT_G + (GRASS_TIP_G - GRASS_ROOT_G) * along,
-                          GRASS_ROOT_B + (GRASS_TIP_B - GRASS_ROOT_B) * along, 1};
+        /* Dark at the root, hoar frost on the upper blade (an S-curve:
+           nearly white from three quarters up), not only at its last
+           point: the ribbon narrows to nothing at the tip, so a linear
+           blend would leave a dark speck with a white dot. */
+        float frost = along * along * (3 - 2 * along);
+        float color[4] = {GRASS_ROOT_R + (GRASS_TIP_R - GRASS_ROOT_R) * frost,
+                          GRASS_ROOT_G + (GRASS_TIP_G - GRASS_ROOT_G) * frost,
+                          GRASS_ROOT_B + (GRASS_TIP_B - GRASS_ROOT_B) * frost, 1};
         if (k == GRASS_SEGMENTS) {
             geometry_vertex_uv(g, spine[k], normal, color, 0.5f, 1);
             break;

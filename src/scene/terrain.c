@@ -18,6 +18,16 @@
 /* The rough map draws from its own stream, so changing one map's size or
    smoothing never reshuffles the other. */
 #define TERRAIN_ROUGH_SEED_SALT 0x524f554748ull /* "ROUGH" */
+#define TERRAIN_RIDGE_SEED_SALT 0x5249444745ull /* "RIDGE" */
+
+/* Ridges and peaks: a finer midpoint-displacement field folded about its
+   middle (1 - |2n - 1|, squared) is sharp where the fold is, so crests and
+   arêtes run across the mountains; it scales the mountains' height from
+   RIDGE_FLOOR (in the gullies) to RIDGE_FLOOR + RIDGE_SPAN (on a crest).
+   Mountains only: the plains, where the film walks, keep their heights. */
+#define TERRAIN_RIDGE_SMOOTHING 2.0f
+#define TERRAIN_RIDGE_FLOOR 0.45f
+#define TERRAIN_RIDGE_SPAN 0.9f
 
 /* Passes of the crease-removing blur over the rough map (each one a 1-2-1
    filter along x, then along z). */
@@ -162,6 +172,12 @@ void terrain_generate(terrain *t, const terrain_desc *desc, float *buffer)
     }
     noise_normalize(t->rough, count, 0, 1);
 
+    /* The height map is free until the sum: it holds the ridge field. */
+    noise_desc ridge = {.dims = 2, .size = {n, n}, .smoothing = TERRAIN_RIDGE_SMOOTHING,
+                        .seed = d->seed ^ TERRAIN_RIDGE_SEED_SALT};
+    noise_generate(&ridge, t->height);
+    noise_normalize(t->height, count, 0, 1);
+
     /* Mountains only where the rough noise is above the plains share; the
        square makes them rise from the plains without a crease. */
     float plains = d->plains_fraction;
@@ -172,7 +188,11 @@ void terrain_generate(terrain *t, const terrain_desc *desc, float *buffer)
             float rim = terrain_rim(t, i, j, TERRAIN_RIM_WIDTH_MIN + TERRAIN_RIM_WIDTH_SPREAD * r);
             float lifted = r + rim * (TERRAIN_RIM_LEVEL + (1 - TERRAIN_RIM_LEVEL) * r - r);
             float mountain = lifted > plains ? (lifted - plains) / (1 - plains) : 0;
-            t->rough[at] = d->rough_height_m * mountain * mountain;
+            float fold = 1 - fabsf(2 * t->height[at] - 1);
+            float crest = TERRAIN_RIDGE_FLOOR + TERRAIN_RIDGE_SPAN * fold * fold;
+            /* Towards the border the full height returns: the wall closes. */
+            crest += (1 - crest) * rim * rim * rim;
+            t->rough[at] = d->rough_height_m * mountain * mountain * crest;
         }
     terrain_sum(t);
 }

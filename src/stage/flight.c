@@ -13,7 +13,7 @@
 #define PROPELLER_RAD_S 60.0f
 #define PROPELLER_WIND_DOWN_S 1.5f  /* the dead engine's propeller stops */
 #define NARRATOR_JUMP_SPEED_M_S 2.5f    /* out of the door, on top of the plane's speed */
-#define NARRATOR_SCALE 0.4f             /* the boulder shape, shrunk to a tumbling figure */
+#define NARRATOR_SCALE 1.0f             /* the figure (scene/figure.h) is built life-size */
 
 float stage_plane_yaw_at(float seconds)
 {

@@ -65,6 +65,7 @@ typedef struct story_beat {
     const char *title;  /* one line for --timeline */
 #endif
     float sky_zenith[3], sky_horizon[3];    /* the sky's mood in this beat */
+    float grade[3];                         /* its colour grade: a gain per channel */
 } story_beat;
 
 extern const story_beat story_beats[BEAT_COUNT];

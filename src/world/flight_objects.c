@@ -2,6 +2,7 @@
  * who jumps from it: meshes and draws over the paths of stage/flight.h. */
 #include "world/family.h"
 
+#include "scene/figure.h"
 #include "scene/plane.h"
 #include "stage/flight.h"
 
@@ -78,13 +79,20 @@ static void narrator_step(model *m, float dt, void *context)
     narrator_follow(m, world_step_seconds(context));
 }
 
+/* Spread-eagled in free fall: arms raised past level, legs apart. */
+static void build_narrator(geometry *g)
+{
+    const figure_pose falling = {.arm_spread = 1.9f, .arm_swing = 0.2f, .leg_spread = 0.45f, .leg_swing = 0.15f};
+    figure_build_geometry(&falling, g);
+}
+
 static void narrator_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
     mat4 pose;
     if (!stage_narrator_pose_at(view->time_seconds, &pose))
         return;
-    const render_material jacket = {.tint = {0.32f, 0.22f, 0.16f, 1}};
-    render_mesh(&frame->gpu->meshes[FILM_OBJECT_STONE], &pose, &jacket);
+    const render_material cloth = {.tint = {1, 1, 1, 1}};
+    render_mesh(&frame->gpu->meshes[FILM_OBJECT_NARRATOR], &pose, &cloth);
 }
 
 static const model_class narrator_class = {"narrator", narrator_reset, narrator_step, narrator_draw, 0};
@@ -133,7 +141,11 @@ const world_object_desc world_plane_object = {
 /* A box round the engine the trail of the last seconds stays in (the plane
  * flies 11 m/s); older puffs outside it are thin by then. */
 const world_object_desc world_smoke_object = {.kind = &smoke_class, .bounds = {{-40, -10, -40}, {40, 20, 40}}};
-const world_object_desc world_narrator_object = {.kind = &narrator_class, .bounds = {{-1, -1, -1}, {1, 1, 1}}};
+const world_object_desc world_narrator_object = {
+    .kind = &narrator_class,
+    .build = build_narrator,
+    .bounds = {{-1.2f, -1.2f, -1.2f}, {1.2f, 1.2f, 1.2f}},
+};
 /* The propeller disc at the nose, in the airframe's space. */
 const world_object_desc world_propeller_object = {
     .kind = &propeller_class,

@@ -179,7 +179,7 @@ static void build_bushes(geometry *g)
 {
     static bush shrub;
     for (int i = 0; i < BUSH_COUNT; i++) {
-        const bush_desc desc = {.branch_count = 34 + 6 * (i % 3), .joint_count = 9, .thickness = 0.035f,
+        const bush_desc desc = {.branch_count = 34 + 6 * (i % 3), .joint_count = 9, .thickness = 0.06f,
                                  .seed = BUSH_FIRST_SEED + (uint64_t)i * 8};
         bush_generate(&desc, &shrub);
         int first = g->vertex_count;

@@ -1,12 +1,15 @@
-// A cold winter sky: deep blue zenith, pale horizon, a low white sun.
-// The horizon colour is the one the lit shader fogs towards, so distant
-// ground melts into the sky instead of ending at a seam.
+// A cold winter sky: deep blue zenith, pale horizon, a low warm sun with a
+// disc and a glow. The glow is the lit shader's fog in-scattering, and the
+// horizon its fog colour, so distant ground melts into the sky instead of
+// ending at a seam; the same tone curve and grade follow.
 uniform vec3 u_ray_forward;   // camera forward
 uniform vec3 u_ray_right;     // camera right * tan(fov_x / 2)
 uniform vec3 u_ray_up;        // camera up * tan(fov_y / 2)
 uniform vec3 u_sun_direction;
+uniform vec3 u_sun_color;
 uniform vec3 u_zenith;
 uniform vec3 u_horizon;
+uniform vec3 u_grade;
 in vec2 v_ndc;
 out vec4 o_color;
 
@@ -14,8 +17,14 @@ void main()
 {
     vec3 ray = normalize(u_ray_forward + v_ndc.x * u_ray_right + v_ndc.y * u_ray_up);
     float height = clamp(ray.y, 0.0, 1.0);
-    vec3 color = mix(u_horizon, u_zenith, pow(height, 0.45));
+    vec3 color = mix(u_horizon * u_horizon, u_zenith * u_zenith, pow(height, 0.45));
     float sun = max(dot(ray, u_sun_direction), 0.0);
-    color += vec3(1.0, 0.95, 0.85) * (pow(sun, 600.0) * 2.0 + pow(sun, 12.0) * 0.25);
-    o_color = vec4(color, 1.0);
+    // The glow and the disc shine through the air, as bright as the
+    // horizon: none in black space.
+    color += u_horizon * u_horizon * u_sun_color * (0.2 * pow(sun, 8.0) + 0.3 * pow(sun, 64.0) + 4.0 * smoothstep(0.9994, 0.9997, sun));
+    color *= u_grade;
+    color = color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14);
+    // The curve greys the brights; winter light keeps its colours.
+    color = max(mix(vec3(dot(color, vec3(0.3, 0.59, 0.11))), color, 1.3), 0.0);
+    o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), 1.0);
 }

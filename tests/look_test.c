@@ -1,0 +1,263 @@
+/* The look: stills in the middle of every outdoor shot must not be washed
+ * out (spread of brightness, colour, few clipped pixels), the winter light
+ * must read (sky, sunlit snow and shadowed snow of distinct hue, the
+ * shadows bluer), and the flight must show the mountains' rock. The shots
+ * come from the story's camera table, so a new shot is checked too. */
+#include "test_util.h"
+
+#include <math.h>
+
+#include "story/story.h"
+
+#define LOOK_SIZE "640x360"
+#define LOOK_MAX_SHOTS 32
+
+static test_run run;
+
+typedef struct look_shot {
+    double seconds;
+    story_beat_id beat;
+} look_shot;
+
+static bool look_in_blizzard(double bar)
+{
+    bool blowing = false;
+    for (int i = 0; i < story_event_count; i++)
+        if (story_events[i].kind == STORY_EVENT_BLIZZARD && story_events[i].bar <= bar)
+            blowing = story_events[i].value != 0;
+    return blowing;
+}
+
+/* The middle of every shot (a run of camera keys from one cut to the
+ * next) from the prologue to the memory beat; a shot the blizzard covers
+ * in part is split at the blizzard's edges and the parts in it left out. */
+static int look_outdoor_shots(look_shot *shots)
+{
+    double edges[LOOK_MAX_SHOTS * 2];
+    int edge_count = 0;
+    for (int k = 0; k < story_camera_key_count; k++)
+        if (story_camera_keys[k].cut & STORY_CUT)
+            edges[edge_count++] = story_camera_keys[k].bar;
+    for (int i = 0; i < story_event_count; i++)
+        if (story_events[i].kind == STORY_EVENT_BLIZZARD)
+            edges[edge_count++] = story_events[i].bar;
+    edges[edge_count++] = story_beats[BEAT_FALL].start_bar;
+    for (int i = 1; i < edge_count; i++)
+        for (int j = i; j > 0 && edges[j - 1] > edges[j]; j--) {
+            double swap = edges[j];
+            edges[j] = edges[j - 1];
+            edges[j - 1] = swap;
+        }
+    int count = 0;
+    for (int i = 0; i + 1 < edge_count; i++) {
+        double middle = 0.5 * (edges[i] + edges[i + 1]);
+        if (edges[i + 1] - edges[i] < 0.25 || middle >= story_beats[BEAT_FALL].start_bar || look_in_blizzard(middle))
+            continue;
+        double seconds = STORY_BAR_SECONDS(middle);
+        shots[count++] = (look_shot){seconds, story_beat_at((float)seconds)};
+    }
+    return count;
+}
+
+static double look_luma(const uint8_t *p)
+{
+    return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+}
+
+/* Renders the stills of all shots, two at a time. */
+static void look_render(const look_shot *shots, int count)
+{
+    char lines[4096] = "";
+    for (int i = 0; i < count; i++) {
+        size_t used = strlen(lines);
+        snprintf(lines + used, sizeof lines - used, "--still %.3f --out %s/look_%d.png\n", shots[i].seconds,
+                 test_scratch_dir(), i);
+    }
+    test_run_dev_lines(&run, "--size " LOOK_SIZE, lines);
+    if (run.status != 0)
+        print_error("stills: status %d: %s\n", run.status, run.err);
+    assert_int_equal(run.status, 0);
+}
+
+static test_image look_load(int i)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/look_%d.png", test_scratch_dir(), i);
+    test_image image = test_load_png(path);
+    assert_non_null(image.rgba);
+    return image;
+}
+
+static void look_remove(int count)
+{
+    for (int i = 0; i < count; i++) {
+        char path[512];
+        snprintf(path, sizeof path, "%s/look_%d.png", test_scratch_dir(), i);
+        remove(path);
+    }
+}
+
+static look_shot shots[LOOK_MAX_SHOTS];
+static int shot_count;
+
+static int look_setup(void **state)
+{
+    shot_count = look_outdoor_shots(shots);
+    look_render(shots, shot_count);
+    return 0;
+}
+
+static int look_teardown(void **state)
+{
+    look_remove(shot_count);
+    return 0;
+}
+
+static void every_beat_from_prologue_to_memory_has_a_shot(void **state)
+{
+    bool seen[BEAT_COUNT] = {false};
+    for (int i = 0; i < shot_count; i++)
+        seen[shots[i].beat] = true;
+    for (int beat = BEAT_PROLOGUE; beat < BEAT_FALL; beat++)
+        assert_true(seen[beat]);
+}
+
+/* Hasler and Süsstrunk's colourfulness, the spread of luma, and the share
+ * of pixels at the top of the range. */
+static void outdoor_stills_are_not_washed_out(void **state)
+{
+    int failures = 0;
+    for (int s = 0; s < shot_count; s++) {
+        test_image image = look_load(s);
+        double n = (double)image.width * image.height;
+        double luma = 0, luma2 = 0, rg = 0, rg2 = 0, yb = 0, yb2 = 0, clipped = 0;
+        for (int y = 0; y < image.height; y++)
+            for (int x = 0; x < image.width; x++) {
+                const uint8_t *p = test_pixel(&image, x, y);
+                double l = look_luma(p), a = (double)p[0] - p[1], b = 0.5 * (p[0] + p[1]) - p[2];
+                luma += l, luma2 += l * l, rg += a, rg2 += a * a, yb += b, yb2 += b * b;
+                clipped += l >= 245;
+            }
+        luma /= n, rg /= n, yb /= n;
+        double luma_sd = sqrt(luma2 / n - luma * luma);
+        double colourfulness = sqrt(rg2 / n - rg * rg + yb2 / n - yb * yb) + 0.3 * sqrt(rg * rg + yb * yb);
+        double clipped_share = clipped / n;
+        print_message("# %6.2f s %-12s luma sd %5.1f colourfulness %5.1f clipped %4.1f %%\n", shots[s].seconds,
+                      story_beats[shots[s].beat].id, luma_sd, colourfulness, 100 * clipped_share);
+        failures += luma_sd < 40 || colourfulness < 25 || clipped_share > 0.08;
+        stbi_image_free(image.rgba);
+    }
+    assert_int_equal(failures, 0);
+}
+
+typedef struct look_hue {
+    double r, g, b;
+    int count;
+} look_hue;
+
+static void look_add(look_hue *h, const uint8_t *p)
+{
+    h->r += p[0], h->g += p[1], h->b += p[2];
+    h->count++;
+}
+
+/* Blue's share of the colour: how cold a set of pixels looks. */
+static double look_blueness(const look_hue *h)
+{
+    return h->b / (h->r + h->g + h->b + 1e-9);
+}
+
+/* Snow: ground pixels (between the middle and the caption band), bright,
+ * and either hardly saturated or blue (snow in the sky's light). */
+static bool look_is_snow(const uint8_t *p)
+{
+    int lo = p[0] < p[1] ? p[0] : p[1], hi = p[0] > p[1] ? p[0] : p[1];
+    lo = lo < p[2] ? lo : p[2];
+    hi = hi > p[2] ? hi : p[2];
+    return look_luma(p) > 70 && (hi - lo < 60 || p[2] == hi);
+}
+
+/* The brightest quarter of the snow is the sunlit snow, the darkest
+ * quarter the shadowed; the sky is the top rows. */
+static void outdoor_light_has_warm_sun_and_blue_shadows(void **state)
+{
+    int checked = 0, failures = 0;
+    for (int s = 0; s < shot_count; s++) {
+        story_setting setting = story_beats[shots[s].beat].setting;
+        if (setting != STORY_OUTDOOR && setting != STORY_ARRIVAL)
+            continue;
+        test_image image = look_load(s);
+        int histogram[256] = {0}, snow = 0, top = image.height / 2, bottom = image.height * 3 / 4;
+        look_hue sky = {0}, lit = {0}, shadow = {0};
+        for (int y = 0; y < image.height / 10; y++)
+            for (int x = 0; x < image.width; x++)
+                look_add(&sky, test_pixel(&image, x, y));
+        for (int y = top; y < bottom; y++)
+            for (int x = 0; x < image.width; x++)
+                if (look_is_snow(test_pixel(&image, x, y)))
+                    histogram[(int)look_luma(test_pixel(&image, x, y))]++, snow++;
+        int dark = 0, bright = 255;
+        for (int seen = 0; dark < 255 && seen + histogram[dark] < snow / 4; dark++)
+            seen += histogram[dark];
+        for (int seen = 0; bright > 0 && seen + histogram[bright] < snow / 4; bright--)
+            seen += histogram[bright];
+        for (int y = top; y < bottom; y++)
+            for (int x = 0; x < image.width; x++) {
+                const uint8_t *p = test_pixel(&image, x, y);
+                if (look_is_snow(p) && look_luma(p) >= bright)
+                    look_add(&lit, p);
+                else if (look_is_snow(p) && look_luma(p) <= dark)
+                    look_add(&shadow, p);
+            }
+        double sky_blue = look_blueness(&sky), lit_blue = look_blueness(&lit), shadow_blue = look_blueness(&shadow);
+        print_message("# %6.2f s blue share: sky %.3f, sunlit snow %.3f, shadowed snow %.3f\n", shots[s].seconds,
+                      sky_blue, lit_blue, shadow_blue);
+        /* The shadows take the blue sky's light, the sunlit snow the warm
+         * sun's: a viewer sees two colours of snow, not two greys, and a
+         * sky of a third. */
+        failures += snow < image.width * (bottom - top) / 8 || shadow_blue < lit_blue + 0.015 ||
+                    fabs(sky_blue - lit_blue) < 0.015;
+        stbi_image_free(image.rgba);
+        checked++;
+    }
+    assert_true(checked >= 3);
+    assert_int_equal(failures, 0);
+}
+
+/* Rock: mid-dark, hardly saturated, not blue (the blue-grey of shadowed
+ * snow and haze is not rock). */
+static bool look_is_rock(const uint8_t *p)
+{
+    double l = look_luma(p);
+    return l > 25 && l < 140 && p[0] + 4 >= p[2] && abs((int)p[0] - (int)p[1]) < 40;
+}
+
+static void flight_shows_rock_faces(void **state)
+{
+    int checked = 0;
+    for (int s = 0; s < shot_count; s++) {
+        if (shots[s].beat != BEAT_FLIGHT)
+            continue;
+        test_image image = look_load(s);
+        int rock = 0;
+        for (int y = 0; y < image.height; y++)
+            for (int x = 0; x < image.width; x++)
+                rock += look_is_rock(test_pixel(&image, x, y));
+        print_message("# %6.2f s flight: %.1f %% rock\n", shots[s].seconds, 100.0 * rock / (image.width * image.height));
+        assert_true(rock > image.width * image.height / 50);
+        stbi_image_free(image.rgba);
+        checked++;
+    }
+    assert_true(checked >= 1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(every_beat_from_prologue_to_memory_has_a_shot),
+        cmocka_unit_test(outdoor_stills_are_not_washed_out),
+        cmocka_unit_test(outdoor_light_has_warm_sun_and_blue_shadows),
+        cmocka_unit_test(flight_shows_rock_faces),
+    };
+    return cmocka_run_group_tests(tests, look_setup, look_teardown);
+}
