@@ -4,6 +4,7 @@
 
 #include "stage/flight.h"
 #include "stage/land.h"
+#include "stage/narrator.h"
 #include "story/story.h"
 
 static float key_seconds(int key)
@@ -38,23 +39,16 @@ static vec3 key_tangent(int k, int first, int last, int target, bool follow)
     return vec3_scale(vec3_sub(b, a), 1.0f / (key_seconds(after) - key_seconds(before)));
 }
 
-/* A shot that follows the plane is carried along by the plane's pose. */
-static camera_pose camera_in_world(camera_pose pose, float seconds, bool follow)
+/* A shot that follows the plane or the narrator is carried along by its
+ * pose. */
+static camera_pose camera_in_world(camera_pose pose, float seconds, int space)
 {
-    if (!follow)
+    if (!space)
         return pose;
-    mat4 plane = stage_plane_matrix_at(seconds);
-    pose.eye = mat4_transform_point(&plane, pose.eye);
-    pose.target = mat4_transform_point(&plane, pose.target);
+    mat4 carrier = space & STORY_FOLLOW_PLANE ? stage_plane_matrix_at(seconds) : stage_narrator_at(seconds).carrier;
+    pose.eye = mat4_transform_point(&carrier, pose.eye);
+    pose.target = mat4_transform_point(&carrier, pose.target);
     return pose;
-}
-
-static vec3 hermite(vec3 p0, vec3 m0, vec3 p1, vec3 m1, float u, float span)
-{
-    float u2 = u * u, u3 = u2 * u;
-    float h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-    return vec3_add(vec3_add(vec3_scale(p0, h00), vec3_scale(m0, h10 * span)),
-                    vec3_add(vec3_scale(p1, h01), vec3_scale(m1, h11 * span)));
 }
 
 camera_pose camera_pose_at(float seconds)
@@ -72,22 +66,23 @@ camera_pose camera_pose_at(float seconds)
     while (k + 1 < last && key_seconds(k + 1) <= seconds)
         k++;
     camera_pose pose = {.shot = first};
-    /* Whether the shot flies with the plane. */
-    bool follow = story_camera_keys[first].cut & STORY_FOLLOW_PLANE;
+    /* Whether the shot flies with the plane or the narrator. */
+    int space = story_camera_keys[first].cut & (STORY_FOLLOW_PLANE | STORY_FOLLOW_NARRATOR);
+    bool follow = space != 0;
     if (k == last) {
         pose.eye = key_point(story_camera_keys[k].eye, follow);
         pose.target = key_point(story_camera_keys[k].target, follow);
-        return camera_in_world(pose, seconds, follow);
+        return camera_in_world(pose, seconds, space);
     }
     float t0 = key_seconds(k), t1 = key_seconds(k + 1), span = t1 - t0;
     float u = span > 0 ? (seconds - t0) / span : 0;
     u = u < 0 ? 0 : u > 1 ? 1 : u;
     const story_camera_key *a = &story_camera_keys[k], *b = &story_camera_keys[k + 1];
-    pose.eye = hermite(key_point(a->eye, follow), key_tangent(k, first, last, 0, follow),
+    pose.eye = stage_curve_point(key_point(a->eye, follow), key_tangent(k, first, last, 0, follow),
                        key_point(b->eye, follow), key_tangent(k + 1, first, last, 0, follow), u, span);
-    pose.target = hermite(key_point(a->target, follow), key_tangent(k, first, last, 1, follow),
+    pose.target = stage_curve_point(key_point(a->target, follow), key_tangent(k, first, last, 1, follow),
                           key_point(b->target, follow), key_tangent(k + 1, first, last, 1, follow), u, span);
-    pose = camera_in_world(pose, seconds, follow);
+    pose = camera_in_world(pose, seconds, space);
     float floor = stage_floor_height(pose.eye.x, pose.eye.z) + CAMERA_MIN_CLEARANCE_M;
     if (pose.eye.y < floor)
         pose.eye.y = floor;

@@ -6,7 +6,9 @@
  * continuous; a cut is the only jump. Heights in the keys are above the
  * ground (or the ice of a frozen lake), resolved on the film's terrain; the curve is kept above the
  * ground between keys too. A shot marked STORY_FOLLOW_PLANE is keyed in
- * the plane's own space and flies with it. A pure function of film time
+ * the plane's own space and flies with it; one marked
+ * STORY_FOLLOW_NARRATOR rides along with the narrator (stage/narrator.h),
+ * which keeps the figure in frame. A pure function of film time
  * over the story table and the stage (stage/): no state of its own.
  *
  *     camera_pose pose = camera_pose_at(t_seconds);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "camera/camera.h"
+#include "frame/transition.h"
 #include "render/render.h"
 #include "story/narration.h"
 #include "story/story.h"
@@ -207,6 +208,7 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
     switch (beat->setting) {
     case STORY_SCREEN:
         draw_blue_screen(t - start, frame.viewport);
+        transition_draw(t, frame.viewport);
         return;
     case STORY_CREDITS:
         draw_credits(t - start, end - start, frame.viewport);
@@ -218,6 +220,7 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
         break;
     }
     draw_caption(world->beat, t, frame.viewport);
+    transition_draw(t, frame.viewport);
 }
 
 #if MM_DEV

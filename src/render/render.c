@@ -542,6 +542,21 @@ static void render_rect(float x, float y, float w, float h, float r, float g, fl
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
+void render_screen_rect(gfx_viewport view, float x, float y, float w, float h, const float rgba[4])
+{
+    glViewport(view.x, view.y, view.width, view.height);
+    glUseProgram(render.overlay_program);
+    glBindVertexArray(render.empty_vertex_array);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    /* Pixels, y down, to normalised device units, y up. */
+    float sx = 2.0f / (float)view.width, sy = 2.0f / (float)view.height;
+    glUniform4f(render.overlay.rect, x * sx - 1, 1 - (y + h) * sy, w * sx, h * sy);
+    glUniform4fv(render.overlay.color, 1, rgba);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDisable(GL_BLEND);
+}
+
 void render_progress_bar(float fraction, int width, int height)
 {
     gfx_viewport view = gfx_letterbox(width, height);

@@ -115,6 +115,9 @@ void render_text(const char *utf8, const mat4 *placement, float height_m, const 
 void render_clear(int width, int height);
 /* A flat colour over the picture's viewport (the blue screen, black). */
 void render_fill(gfx_viewport view, float r, float g, float b);
+/* A rectangle at pixel x, y of the viewport (y down), w by h pixels,
+ * blended over the picture by its alpha (transitions between shots). */
+void render_screen_rect(gfx_viewport view, float x, float y, float w, float h, const float rgba[4]);
 /* A line of the bitmap font at pixel x, y of the viewport (y down),
  * `scale` screen pixels per font pixel; alignment is font.h's. */
 void render_screen_text(const char *utf8, float x, float y, float scale, int align_flags, const float rgba[4],

@@ -37,9 +37,11 @@ story_beat_id story_beat_at(float seconds)
     return (story_beat_id)beat;
 }
 
-/* A first cut of the camera over the placeholder stage (the clearing at
- * about x 84, z -4, the frozen pond west of it); the story issue frames the
- * real shots. */
+/* The camera over the stage (the clearing at about x 84, z -4, the frozen
+ * pond west of it, the valley running north to south between the
+ * mountains); shots that follow the narrator keep the figure in frame.
+ * Every cut says how the picture passes into it. */
+#define FOLLOW (STORY_CUT | STORY_FOLLOW_NARRATOR)
 const story_camera_key story_camera_keys[] = {
     /* bar, cut, eye (x, above ground, z), target (x, above ground, z) */
     /* prologue: flying with the plane over the valley; then beside the
@@ -50,50 +52,102 @@ const story_camera_key story_camera_keys[] = {
     {2.5f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
     {STORY_NARRATOR_JUMPS_BAR, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
     {6, 0, {13, 2.5f, -6}, {2, -6, 2}},
-    /* flight: hanging under the canopy, low and fast over the snow, then
-     * the fall: the last bar drops 20 m to the ground */
-    {6, STORY_CUT, {-320, 30, 240}, {-150, 15, 120}},
-    {9.5f, 0, {-150, 22, 110}, {0, 10, 30}},
-    {12, 0, {10, 22, 30}, {84, 2, -4}},
-    {13, 0, {36, 1.2f, 16}, {84, 1, -4}},
-    /* wilderness: standing in the snow, looking round */
-    {13, STORY_CUT, {70, 1.7f, 12}, {84, 1.5f, -4}},
-    {16, 0, {72, 1.7f, 10}, {110, 8, -40}},
-    {19, 0, {74, 1.7f, 8}, {40, 4, -30}},
-    /* journey: across the frozen pond, past the stone and the bushes. The
-     * first mishap: a slip on the ice at bar 22.5, the view thrown up at
-     * the sky as the narrator falls back, then slowly up again. (The
-     * second, the blizzard, is in story_events.) */
-    {19, STORY_CUT, {24, 1.8f, 40}, {44, 1.2f, 0}},
-    {22.5f, 0, {36, 1.8f, 16}, {56, 0.8f, -6}},
-    {23.0f, 0, {37, 0.5f, 15}, {52, 9.0f, 4}},
-    {24.5f, 0, {38, 0.6f, 14}, {60, 2.0f, -6}},
-    {26, 0, {44, 1.8f, 12}, {63, 1.0f, -6}},
-    {30, 0, {62, 1.8f, 20}, {90, 1.2f, 0}},
-    {34, 0, {74, 1.8f, 20}, {84, 2.0f, -4}},
-    /* missing-mesh: the placeholder where the chalet should be */
-    {34, STORY_CUT, {76, 1.7f, 18}, {84, 2.5f, -4}},
-    {41, 0, {94, 2.2f, 14}, {84, 2.5f, -4}},
+    /* flight: riding along with the narrator under the canopy, up the
+     * valley past the eastern peaks (the narrator's space: x left, z
+     * ahead), then looking down as the canopy folds and they fall */
+    {6, FOLLOW | STORY_FADE_WHITE, {-7, -0.5f, 13}, {0.5f, 1.2f, 0}},
+    {7.5f, 0, {-9, 0.5f, -9}, {4, 0, 12}},
+    {9.5f, 0, {6, 1, -11}, {-3, -0.5f, 12}},
+    {11.5f, 0, {-7, 2, -8}, {5, -2, 12}},
+    {12.25f, 0, {2, 6, -6}, {0, -3, 3}},
+    {13, 0, {2, 5, -5}, {0, -1, 2}},
+    /* wilderness: up from the snow, alone, looking round */
+    {13, STORY_CUT | STORY_FADE_WHITE, {64, 2.0f, 17}, {78, 1.2f, 2}},
+    {16, 0, {65, 1.8f, 19}, {96, 8, -22}},
+    {19, 0, {66, 1.8f, 20}, {80, 4, -10}},
+    /* journey: behind the walker, across the frozen pond, past the stone
+     * and the bushes. The first mishap: a slip on the ice at bar 22.5,
+     * seen from the side. (The second, the blizzard, is in
+     * story_events.) */
+    {19, FOLLOW | STORY_FADE_BLACK, {1.5f, 0.9f, -5}, {-0.5f, 0.2f, 6}},
+    {22, 0, {1.2f, 0.8f, -4.5f}, {0, 0.2f, 6}},
+    {22.75f, 0, {-6, 0.6f, 2}, {0, -0.4f, 0}},
+    {24.25f, 0, {-5, 0.6f, -1}, {0, -0.2f, 1}},
+    {25.5f, 0, {1.2f, 0.9f, -5}, {0, 0.2f, 6}},
+    {34, 0, {1.5f, 0.9f, -5}, {0, 0.3f, 6}},
+    /* missing-mesh: the placeholder where the chalet should be, the
+     * narrator before it */
+    {34, STORY_CUT, {75, 1.7f, 19}, {84, 2.5f, -4}},
+    {41, 0, {86, 2.2f, 20}, {83, 2.5f, -4}},
     /* memory: searching along the shore, finding the marked spot and
      * stepping into it as the bar of the fall comes */
-    {41, STORY_CUT, {60, 2.0f, 18}, {40, 0.5f, -10}},
-    {44, 0, {48, 2.0f, 36}, {28, 0.8f, 34}},
-    {47, 0, {29, 0.9f, 34.5f}, {28, -2.0f, 33}},
-    /* fall: black space, the ones and zeros streaming past */
-    {47, STORY_CUT, {84, 40, 30}, {84, 30, -4}},
-    {53, 0, {84, 48, 20}, {84, 38, -4}},
-    /* segfault: dropping onto the giant 2 lying below; the impact is a
-     * cut to the narrator lying on it */
-    {53, STORY_CUT, {84, 70, 14}, {84, 0, -6}},
-    {54, 0, {84, 3, 4}, {84, 0, -10}},
-    {54, STORY_CUT, {84, 2.2f, 4}, {84, 0.5f, -10}},
-    {56, 0, {84, 2.0f, 3.5f}, {84, 0.8f, -12}},
+    {41, FOLLOW | STORY_FADE_BLACK, {2, 1.2f, -5}, {0, 0, 6}},
+    {45, 0, {1.5f, 1.4f, -4.5f}, {0, -0.3f, 5}},
+    {46.5f, 0, {-4, 1.6f, 0.5f}, {0, -0.8f, 1}},
+    {47, 0, {-3.5f, 1.8f, 0.5f}, {0, -1.8f, 0.5f}},
+    /* fall: turning over and over with the narrator, the ones and zeros
+     * streaming past */
+    {47, FOLLOW | STORY_GLITCH, {0, 4, -3}, {0, 0, 0}},
+    {49, 0, {3, -2, 2.5f}, {0, 0.5f, 0}},
+    {51, 0, {-3, 3, 2}, {0, 0, 0}},
+    {53, 0, {0.5f, 4.5f, -2.5f}, {0, -2, 1}},
+    /* segfault: dropping with the narrator onto the giant 2 lying below,
+     * its top away from the camera; the impact is a flash and a cut to
+     * the narrator lying on it */
+    {53, FOLLOW, {0, 5, -3}, {0, -20, 2.5f}},
+    {54, 0, {0, 3, -2}, {0, -6, 1.5f}},
+    {54, STORY_CUT | STORY_FADE_WHITE, {84, 7, 4}, {84, 0, -6}},
+    {56, 0, {84, 5, 2}, {84, 0, -6}},
     /* crash and credits are screens: the camera only waits */
-    {56, STORY_CUT, {84, 12, 30}, {84, 1, -4}},
+    {56, STORY_CUT | STORY_GLITCH, {84, 12, 30}, {84, 1, -4}},
+    {60, STORY_CUT | STORY_FADE_BLACK, {84, 12, 30}, {84, 1, -4}},
     {STORY_END_BAR, 0, {100, 20, 40}, {84, 1, -4}},
 };
 
 const int story_camera_key_count = sizeof story_camera_keys / sizeof story_camera_keys[0];
+
+/* The narrator: in the plane, out of its door, under the canopy up the
+ * valley until it folds, then through the film on foot. */
+const story_narrator_key story_narrator_keys[] = {
+    /* bar, cut, pose, at (x, pelvis above standing, z), yaw (degrees) */
+    {0, STORY_CUT, STORY_POSE_HIDDEN, {0, 0, 0}, 0},
+    {STORY_NARRATOR_JUMPS_BAR, STORY_CUT, STORY_POSE_JUMPING, {0, 0, 0}, 0},
+    /* flight: weaving north up the valley, low over the snow */
+    {6, STORY_CUT, STORY_POSE_HANGING, {60, 55, -300}, 0},
+    {8, 0, STORY_POSE_HANGING, {118, 45, -215}, 0},
+    {10, 0, STORY_POSE_HANGING, {72, 36, -135}, 0},
+    {12, 0, STORY_POSE_FALLING, {104, 26, -62}, 0},
+    {13, 0, STORY_POSE_FALLING, {86, 0, -20}, 0},
+    /* wilderness: standing in the snow by the clearing */
+    {13, STORY_CUT, STORY_POSE_STANDING, {72, 0, 10}, 140},
+    {16, 0, STORY_POSE_STANDING, {72, 0, 10}, 140},
+    {17, 0, STORY_POSE_STANDING, {72, 0, 10}, 120},
+    /* journey: round the pond, slipping on the ice, on through the snow */
+    {19, STORY_CUT, STORY_POSE_WALKING, {27, 0, 36}, 150},
+    {22.4f, 0, STORY_POSE_WALKING, {37, 0, 15}, 150},
+    {22.5f, 0, STORY_POSE_SLIPPING, {37.3f, -0.7f, 14.6f}, 150},
+    {24.3f, 0, STORY_POSE_SLIPPING, {37.6f, -0.7f, 14.2f}, 150},
+    {24.5f, 0, STORY_POSE_WALKING, {38, 0, 14}, 110},
+    {26, 0, STORY_POSE_WALKING, {45, 0, 11}, 100},
+    {30, 0, STORY_POSE_WALKING, {63, 0, 18}, 80},
+    {34, 0, STORY_POSE_WALKING, {76, 0, 16}, 110},
+    /* missing-mesh: before the placeholder */
+    {34, STORY_CUT, STORY_POSE_STANDING, {79, 0, 11}, 160},
+    /* memory: along the shore to the marked spot, and in */
+    {41, STORY_CUT, STORY_POSE_WALKING, {56, 0, 22}, 300},
+    {44, 0, STORY_POSE_WALKING, {40, 0, 31}, 290},
+    {46.25f, 0, STORY_POSE_WALKING, {31, 0, 34}, 270},
+    {46.5f, 0, STORY_POSE_STEPPING, {29.5f, 0, 34}, 270},
+    {47, 0, STORY_POSE_STEPPING, {28.2f, -2.4f, 34}, 270},
+    /* fall: turning over in the ones and zeros */
+    {47, STORY_CUT, STORY_POSE_TUMBLING, {84, 40, 10}, 0},
+    /* segfault: onto the 2, head first towards its top (-z) */
+    {53, STORY_CUT, STORY_POSE_FALLING, {84, 58, 2}, 180},
+    {54, 0, STORY_POSE_LYING, {84, 0.35f, -3}, 180},
+    {56, STORY_CUT, STORY_POSE_HIDDEN, {84, 0, -3}, 180},
+};
+
+const int story_narrator_key_count = sizeof story_narrator_keys / sizeof story_narrator_keys[0];
 
 const story_event story_events[] = {
     /* The journey's mishap: a blizzard catches the narrator on the way

@@ -80,15 +80,56 @@ extern const float story_end_seconds;
  * are in the plane's own space (x left, y up, z forward), not on the map:
  * a camera flying with the aircraft. */
 #define STORY_FOLLOW_PLANE 2
+/* With STORY_FOLLOW_NARRATOR, eye and target are in the narrator's own
+ * space (x left, y up, z the way they face), as story_narrator_keys place
+ * them: a camera that rides along with the figure. */
+#define STORY_FOLLOW_NARRATOR 4
+/* How the picture passes into the shot a cut starts, centred on the cut
+ * (a plain cut has none of these): through black, through white, or the
+ * bands of a broken picture, for the computer's beats. */
+#define STORY_FADE_BLACK 8
+#define STORY_FADE_WHITE 16
+#define STORY_GLITCH 32
 typedef struct story_camera_key {
     float bar;              /* film time in bars (fractions are beats) */
-    int cut;                /* STORY_CUT (| STORY_FOLLOW_PLANE): a new shot starts here */
+    int cut;                /* STORY_CUT | a space | a transition: a new shot starts here */
     float eye[3];           /* x, height above ground, z */
     float target[3];        /* x, height above ground, z */
 } story_camera_key;
 
 extern const story_camera_key story_camera_keys[];
 extern const int story_camera_key_count;
+
+/* The narrator as a figure: what they do and where, as keys in musical
+ * time. A key's pose holds until the next key; the figure glides through
+ * the keys' places on a smooth curve, which starts anew at a key marked
+ * STORY_CUT. Places are map x, z and a height of the pelvis above the
+ * standing figure's (0: on their feet on the snow or the ice), yaw the way
+ * they face (degrees about y, 0 towards +z) where they stand still; moving,
+ * they face the way they go. */
+typedef enum story_pose {
+    STORY_POSE_HIDDEN,      /* not in the picture (still in the plane) */
+    STORY_POSE_JUMPING,     /* out of the plane's door: the path is stage/flight.h's */
+    STORY_POSE_HANGING,     /* under the open canopy, hands on the lines */
+    STORY_POSE_FALLING,     /* spread-eagled, the canopy gone */
+    STORY_POSE_STANDING,
+    STORY_POSE_WALKING,     /* a stride, footprints behind */
+    STORY_POSE_SLIPPING,    /* feet gone forward on the ice, arms flung */
+    STORY_POSE_STEPPING,    /* one foot into the hole */
+    STORY_POSE_TUMBLING,    /* turning over and over through the memory */
+    STORY_POSE_LYING,       /* on the back, arms out */
+} story_pose;
+
+typedef struct story_narrator_key {
+    float bar;
+    int cut;                /* STORY_CUT: the path starts anew here */
+    story_pose pose;
+    float at[3];            /* x, pelvis height above standing, z */
+    float yaw_deg;
+} story_narrator_key;
+
+extern const story_narrator_key story_narrator_keys[];
+extern const int story_narrator_key_count;
 
 /* Things that happen at a moment of the story, in musical time, besides
  * the beats themselves: the journey's mishaps, changes of weather. */

@@ -5,6 +5,7 @@
 #include "scene/figure.h"
 #include "scene/plane.h"
 #include "stage/flight.h"
+#include "stage/narrator.h"
 
 #define SMOKE_SEED 13
 
@@ -61,12 +62,11 @@ static const model_class propeller_class = {"propeller", plane_reset, plane_step
 
 /* ------------------------------------------------------------ the narrator */
 
+/* The model keeps the step's place, for culling and --object. */
 static void narrator_follow(model *m, float seconds)
 {
-    mat4 pose;
-    if (!stage_narrator_pose_at(seconds, &pose))
-        pose = stage_plane_matrix_at(seconds);
-    model_place(m, vec3_make(pose.m[12], pose.m[13], pose.m[14]));
+    mat4 placement = stage_narrator_at(seconds).placement;
+    model_place(m, vec3_make(placement.m[12], placement.m[13], placement.m[14]));
 }
 
 static void narrator_reset(model *m, void *context)
@@ -79,20 +79,31 @@ static void narrator_step(model *m, float dt, void *context)
     narrator_follow(m, world_step_seconds(context));
 }
 
-/* Spread-eagled in free fall: arms raised past level, legs apart. */
+/* Built standing; every frame reposes it (narrator_update). */
 static void build_narrator(geometry *g)
 {
-    const figure_pose falling = {.arm_spread = 1.9f, .arm_swing = 0.2f, .leg_spread = 0.45f, .leg_swing = 0.15f};
-    figure_build_geometry(&falling, g);
+    figure_build_geometry(&(figure_pose){0}, g);
+}
+
+/* The figure in the step's pose: only the vertices change, the triangles
+ * are the same for every pose. */
+static void narrator_update(const film_world *world, const film_gpu *gpu)
+{
+    const film_dynamic_mesh *body = &gpu->dynamic[FILM_OBJECT_NARRATOR];
+    stage_narrator narrator = stage_narrator_at(world_step_seconds(world));
+    geometry g = geometry_make(body->vertices, body->vertex_count, 0, 0);
+    figure_build_geometry(&narrator.pose, &g);
+    gfx_mesh_update_vertices(&gpu->meshes[FILM_OBJECT_NARRATOR], body->vertices, body->vertex_count);
 }
 
 static void narrator_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
-    mat4 pose;
-    if (!stage_narrator_pose_at(view->time_seconds, &pose))
+    stage_narrator narrator = stage_narrator_at(view->time_seconds);
+    if (!narrator.shown)
         return;
-    const render_material cloth = {.tint = {1, 1, 1, 1}};
-    render_mesh(&frame->gpu->meshes[FILM_OBJECT_NARRATOR], &pose, &cloth);
+    /* The canopy's cells are thin: seen edge-on from inside, both faces. */
+    const render_material cloth = {.tint = {1, 1, 1, 1}, .double_sided = true};
+    render_mesh(&frame->gpu->meshes[FILM_OBJECT_NARRATOR], &narrator.placement, &cloth);
 }
 
 static const model_class narrator_class = {"narrator", narrator_reset, narrator_step, narrator_draw, 0};
@@ -141,10 +152,13 @@ const world_object_desc world_plane_object = {
 /* A box round the engine the trail of the last seconds stays in (the plane
  * flies 11 m/s); older puffs outside it are thin by then. */
 const world_object_desc world_smoke_object = {.kind = &smoke_class, .bounds = {{-40, -10, -40}, {40, 20, 40}}};
+/* Round the pelvis, the open canopy overhead and the figure tumbling in
+ * any direction. */
 const world_object_desc world_narrator_object = {
     .kind = &narrator_class,
     .build = build_narrator,
-    .bounds = {{-1.2f, -1.2f, -1.2f}, {1.2f, 1.2f, 1.2f}},
+    .bounds = {{-FIGURE_CANOPY_M, -FIGURE_CANOPY_M, -FIGURE_CANOPY_M}, {FIGURE_CANOPY_M, FIGURE_CANOPY_M, FIGURE_CANOPY_M}},
+    .update = narrator_update,
 };
 /* The propeller disc at the nose, in the airframe's space. */
 const world_object_desc world_propeller_object = {

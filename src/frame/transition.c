@@ -1,0 +1,80 @@
+#include "frame/transition.h"
+
+#include <math.h>
+#include <stdint.h>
+
+#include "render/render.h"
+#include "story/story.h"
+
+#define TRANSITION_KINDS (STORY_FADE_BLACK | STORY_FADE_WHITE | STORY_GLITCH)
+#define GLITCH_BANDS 16
+#define GLITCH_CHANGES_PER_S 24.0f      /* the bands jump this often */
+#define GLITCH_SHIFT_OF_WIDTH 0.3f
+
+float transition_amount_at(float seconds, int *kind)
+{
+    float best = 0;
+    *kind = 0;
+    for (int k = 0; k < story_camera_key_count; k++) {
+        int flags = story_camera_keys[k].cut & TRANSITION_KINDS;
+        if (!flags)
+            continue;
+        float half = flags & STORY_GLITCH ? TRANSITION_GLITCH_HALF_S : TRANSITION_FADE_HALF_S;
+        float amount = 1 - fabsf(seconds - STORY_BAR_SECONDS(story_camera_keys[k].bar)) / half;
+        if (amount > best) {
+            best = amount;
+            *kind = flags;
+        }
+    }
+    /* Eased, so the fade starts and ends softly. */
+    return best * best * (3 - 2 * best);
+}
+
+/* A well-mixed 32-bit hash (the bands are random-looking yet the same at
+ * the same film time). */
+static uint32_t transition_hash(uint32_t x)
+{
+    x ^= x >> 16;
+    x *= 0x7feb352dU;
+    x ^= x >> 15;
+    x *= 0x846ca68bU;
+    return x ^ (x >> 16);
+}
+
+static float transition_unit(uint32_t seed)
+{
+    return (float)(transition_hash(seed) >> 8) * (1.0f / 16777216.0f);
+}
+
+/* Torn lines of the picture: bands shifted sideways in the colours of a
+ * broken signal, more of them the nearer the cut. */
+static void transition_glitch(float seconds, float amount, gfx_viewport view)
+{
+    static const float colors[4][4] = {
+        {1, 0, 1, 0.85f}, {0.2f, 1, 0.4f, 0.85f}, {0, 0, 0, 0.9f}, {0.9f, 0.95f, 1, 0.8f}};
+    uint32_t slot = (uint32_t)(int32_t)floorf(seconds * GLITCH_CHANGES_PER_S);
+    float w = (float)view.width, h = (float)view.height;
+    for (uint32_t i = 0; i < GLITCH_BANDS; i++) {
+        uint32_t seed = slot * GLITCH_BANDS + i;
+        if (transition_unit(seed * 5) > amount)
+            continue;
+        float y = transition_unit(seed * 5 + 1) * h, height = (0.01f + 0.07f * transition_unit(seed * 5 + 2)) * h;
+        float shift = (transition_unit(seed * 5 + 3) - 0.5f) * GLITCH_SHIFT_OF_WIDTH * w;
+        render_screen_rect(view, shift, y, w, height, colors[transition_hash(seed * 5 + 4) & 3]);
+    }
+}
+
+void transition_draw(float seconds, gfx_viewport view)
+{
+    int kind;
+    float amount = transition_amount_at(seconds, &kind);
+    if (amount <= 0)
+        return;
+    if (kind & STORY_GLITCH) {
+        transition_glitch(seconds, amount, view);
+        return;
+    }
+    float shade = kind & STORY_FADE_WHITE ? 1.0f : 0.0f;
+    const float veil[4] = {shade, shade, shade, amount};
+    render_screen_rect(view, 0, 0, (float)view.width, (float)view.height, veil);
+}

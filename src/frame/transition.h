@@ -1,0 +1,24 @@
+/* transition.h — how the picture passes from shot to shot: the cut keys of
+ * the story table (story/story.h) that carry STORY_FADE_BLACK,
+ * STORY_FADE_WHITE or STORY_GLITCH get an overlay centred on the cut
+ * (which the table puts on a bar of the music): a fade that reaches full
+ * black or white on the cut, or bands of a broken picture that are
+ * densest on it. A pure function of film time, drawn over everything.
+ *
+ *     transition_draw(t_seconds, viewport);   // last, over the frame
+ */
+#ifndef MM_FRAME_TRANSITION_H
+#define MM_FRAME_TRANSITION_H
+
+#include "gfx/gfx.h"
+
+#define TRANSITION_FADE_HALF_S 0.6f     /* a beat each side of the cut */
+#define TRANSITION_GLITCH_HALF_S 0.36f
+
+/* How far into the overlay t is (0 none, 1 on the cut) and which kind
+ * (a STORY_FADE_* or STORY_GLITCH flag; 0 when none). */
+float transition_amount_at(float seconds, int *kind);
+
+void transition_draw(float seconds, gfx_viewport view);
+
+#endif
