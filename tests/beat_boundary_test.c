@@ -3,8 +3,10 @@
  * next, not a frame early or late (the frames sampled are the two at each
  * end of every beat).
  *
- * The film has no fades between beats (every boundary is a cut), so the
- * check is that the picture jumps between the last frame of a beat and the
+ * Every boundary is a cut: where the story table fades through black or
+ * white (frame/transition.h), the veil is whole on the last frame of one
+ * beat and only half over the first of the next, so there too the check is
+ * that the picture jumps between the last frame of a beat and the
  * first of the next far more than it moves between the frames around them.
  * Beat times come from --timeline; each boundary is one short lossless
  * capture of five consecutive frames around it. */

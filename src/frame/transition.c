@@ -11,23 +11,39 @@
 #define GLITCH_CHANGES_PER_S 24.0f      /* the bands jump this often */
 #define GLITCH_SHIFT_OF_WIDTH 0.3f
 
-float transition_amount_at(float seconds, int *kind)
+/* The nearest transition: its cut's film time and flags (0 when none is
+ * within its reach of t). */
+static int transition_near(float seconds, float *cut_seconds)
 {
-    float best = 0;
-    *kind = 0;
+    int kind = 0;
+    float nearest = INFINITY;
     for (int k = 0; k < story_camera_key_count; k++) {
         int flags = story_camera_keys[k].cut & TRANSITION_KINDS;
-        if (!flags)
-            continue;
-        float half = flags & STORY_GLITCH ? TRANSITION_GLITCH_HALF_S : TRANSITION_FADE_HALF_S;
-        float amount = 1 - fabsf(seconds - STORY_BAR_SECONDS(story_camera_keys[k].bar)) / half;
-        if (amount > best) {
-            best = amount;
-            *kind = flags;
+        float at = STORY_BAR_SECONDS(story_camera_keys[k].bar), off = fabsf(seconds - at);
+        float reach = flags & STORY_GLITCH ? TRANSITION_GLITCH_HALF_S : TRANSITION_FADE_HALF_S;
+        if (flags && off < reach && off < nearest) {
+            nearest = off;
+            kind = flags;
+            *cut_seconds = at;
         }
     }
-    /* Eased, so the fade starts and ends softly. */
-    return best * best * (3 - 2 * best);
+    return kind;
+}
+
+float transition_amount_at(float seconds, int *kind)
+{
+    float cut = 0;
+    *kind = transition_near(seconds, &cut);
+    if (!*kind)
+        return 0;
+    float reach = *kind & STORY_GLITCH ? TRANSITION_GLITCH_HALF_S : TRANSITION_FADE_HALF_S;
+    float amount = 1 - fabsf(seconds - cut) / reach;
+    amount = amount * amount * (3 - 2 * amount);
+    /* A fade is whole on the cut and the new shot comes out of it already
+     * half clear: the picture still jumps on the cut's frame. */
+    if (!(*kind & STORY_GLITCH) && seconds >= cut)
+        amount *= TRANSITION_FADE_IN_FROM;
+    return amount;
 }
 
 /* A well-mixed 32-bit hash (the bands are random-looking yet the same at
@@ -52,7 +68,12 @@ static void transition_glitch(float seconds, float amount, gfx_viewport view)
 {
     static const float colors[4][4] = {
         {1, 0, 1, 0.85f}, {0.2f, 1, 0.4f, 0.85f}, {0, 0, 0, 0.9f}, {0.9f, 0.95f, 1, 0.8f}};
-    uint32_t slot = (uint32_t)(int32_t)floorf(seconds * GLITCH_CHANGES_PER_S);
+    /* Counted from the cut outwards, so the bands jump away from it and
+     * never on it. */
+    float cut = 0;
+    transition_near(seconds, &cut);
+    float since = seconds - cut;
+    uint32_t slot = (uint32_t)(int32_t)floorf(fabsf(since) * GLITCH_CHANGES_PER_S) * 2 + (since < 0);
     float w = (float)view.width, h = (float)view.height;
     for (uint32_t i = 0; i < GLITCH_BANDS; i++) {
         uint32_t seed = slot * GLITCH_BANDS + i;

@@ -2,8 +2,10 @@
  * the story table (story/story.h) that carry STORY_FADE_BLACK,
  * STORY_FADE_WHITE or STORY_GLITCH get an overlay centred on the cut
  * (which the table puts on a bar of the music): a fade that reaches full
- * black or white on the cut, or bands of a broken picture that are
- * densest on it. A pure function of film time, drawn over everything.
+ * black or white on the cut, after which the new shot starts half veiled
+ * and clears (so the picture still changes on the cut's own frame), or
+ * bands of a broken picture that are densest on it. A pure function of
+ * film time, drawn over everything.
  *
  *     transition_draw(t_seconds, viewport);   // last, over the frame
  */
@@ -14,6 +16,7 @@
 
 #define TRANSITION_FADE_HALF_S 0.6f     /* a beat each side of the cut */
 #define TRANSITION_GLITCH_HALF_S 0.36f
+#define TRANSITION_FADE_IN_FROM 0.5f     /* the veil over the new shot's first frame */
 
 /* How far into the overlay t is (0 none, 1 on the cut) and which kind
  * (a STORY_FADE_* or STORY_GLITCH flag; 0 when none). */

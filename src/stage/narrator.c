@@ -13,8 +13,9 @@
 #define NARRATOR_TUMBLE_PITCH_RAD_S 2.1f
 #define NARRATOR_LYING_PELVIS_M 0.13f   /* on the back: the pelvis this far up */
 #define NARRATOR_SLIP_PITCH_RAD (-1.1f) /* thrown back on the ice */
-#define NARRATOR_FACE_MOVING_M_S 0.4f   /* slower than this, the key's yaw holds */
+#define NARRATOR_FACE_MOVING_M_S 0.4f   /* faster than this, they face the way they go */
 #define NARRATOR_DEG_TO_RAD (MM_PI / 180.0f)
+#define NARRATOR_CARRIER_TURN_S 1.2f     /* the window the carrier's heading looks over, each way */
 
 vec3 stage_curve_point(vec3 p0, vec3 m0, vec3 p1, vec3 m1, float u, float span)
 {
@@ -29,44 +30,103 @@ static float narrator_key_seconds(int k)
     return STORY_BAR_SECONDS(story_narrator_keys[k].bar);
 }
 
-static vec3 narrator_key_place(int k)
+/* In the air the figure flies a smooth line, not the bumps of the ground
+ * below: a run of keys that starts airborne is curved through heights
+ * over the sea, each key's resolved on the ground at its place. On foot
+ * the figure's heights are above the ground wherever it is; the carrier a
+ * camera rides on keeps to a curve through the ground at the keys, which
+ * neither shakes on the terrain's facets nor dips when the figure does. */
+typedef enum narrator_heights {
+    NARRATOR_OVER_SEA,          /* airborne: ground at the key + the key's height */
+    NARRATOR_ABOVE_GROUND,      /* on foot: the key's height, the ground added later */
+    NARRATOR_CARRIER_ON_FOOT,   /* on foot: the ground at the key */
+} narrator_heights;
+
+static bool narrator_airborne(story_pose pose)
 {
-    const float *at = story_narrator_keys[k].at;
-    return vec3_make(at[0], at[1], at[2]);
+    return pose == STORY_POSE_HANGING || pose == STORY_POSE_FALLING || pose == STORY_POSE_TUMBLING;
 }
 
-static vec3 narrator_key_tangent(int k, int first, int last)
+static vec3 narrator_key_place(int k, narrator_heights heights)
 {
-    int before = k > first ? k - 1 : k, after = k < last ? k + 1 : k;
+    const float *at = story_narrator_keys[k].at;
+    float floor = heights != NARRATOR_ABOVE_GROUND ? stage_floor_height(at[0], at[2]) : 0;
+    return vec3_make(at[0], floor + (heights != NARRATOR_CARRIER_ON_FOOT ? at[1] : 0), at[2]);
+}
+
+/* The run of keys t falls in: from the last cut at or before t to the key
+ * before the next cut; and the key in force. */
+typedef struct narrator_run {
+    int first, key, last;
+} narrator_run;
+
+static narrator_run narrator_run_at(float seconds)
+{
+    narrator_run run = {0, 0, 0};
+    while (run.key + 1 < story_narrator_key_count && narrator_key_seconds(run.key + 1) <= seconds) {
+        run.key++;
+        if (story_narrator_keys[run.key].cut)
+            run.first = run.key;
+    }
+    run.last = run.key;
+    while (run.last + 1 < story_narrator_key_count && !story_narrator_keys[run.last + 1].cut)
+        run.last++;
+    return run;
+}
+
+static vec3 narrator_key_tangent(int k, const narrator_run *run, narrator_heights heights)
+{
+    int before = k > run->first ? k - 1 : k, after = k < run->last ? k + 1 : k;
     if (before == after)
         return vec3_make(0, 0, 0);
-    return vec3_scale(vec3_sub(narrator_key_place(after), narrator_key_place(before)),
+    return vec3_scale(vec3_sub(narrator_key_place(after, heights), narrator_key_place(before, heights)),
                       1.0f / (narrator_key_seconds(after) - narrator_key_seconds(before)));
 }
 
-/* The path's point (x, height above standing, z) at t, in the run of keys
- * from the last cut, with the key in force; and the yaw of the keys. */
-static vec3 narrator_path_at(float seconds, int *key, float *yaw)
+/* The run's curve at t (held at its ends), and its velocity. */
+static vec3 narrator_curve_at(const narrator_run *run, float seconds, narrator_heights heights, vec3 *velocity)
 {
-    int first = 0, k = 0;
-    while (k + 1 < story_narrator_key_count && narrator_key_seconds(k + 1) <= seconds) {
+    int k = run->first;
+    while (k < run->last && narrator_key_seconds(k + 1) <= seconds)
         k++;
-        if (story_narrator_keys[k].cut)
-            first = k;
-    }
-    int last = k;
-    while (last + 1 < story_narrator_key_count && !story_narrator_keys[last + 1].cut)
-        last++;
-    *key = k;
-    *yaw = story_narrator_keys[k].yaw_deg * NARRATOR_DEG_TO_RAD;
-    if (k == last || seconds <= narrator_key_seconds(k))
-        return narrator_key_place(k);
+    *velocity = vec3_make(0, 0, 0);
+    if (k == run->last || seconds <= narrator_key_seconds(k))
+        return narrator_key_place(k, heights);
     float t0 = narrator_key_seconds(k), span = narrator_key_seconds(k + 1) - t0;
     float u = fminf((seconds - t0) / span, 1);
-    float next_yaw = story_narrator_keys[k + 1].yaw_deg * NARRATOR_DEG_TO_RAD;
-    *yaw += (next_yaw - *yaw) * u;
-    return stage_curve_point(narrator_key_place(k), narrator_key_tangent(k, first, last), narrator_key_place(k + 1),
-                             narrator_key_tangent(k + 1, first, last), u, span);
+    vec3 p0 = narrator_key_place(k, heights), p1 = narrator_key_place(k + 1, heights);
+    vec3 m0 = narrator_key_tangent(k, run, heights), m1 = narrator_key_tangent(k + 1, run, heights);
+    /* The curve's derivative, from the keys' difference rather than the
+     * difference of two far-off points, which float rounding would
+     * shake. */
+    float d01 = 6 * u * (1 - u), d10 = 3 * u * u - 4 * u + 1, d11 = 3 * u * u - 2 * u;
+    *velocity = vec3_add(vec3_scale(vec3_sub(p1, p0), d01 / span), vec3_add(vec3_scale(m0, d10), vec3_scale(m1, d11)));
+    return stage_curve_point(p0, m0, p1, m1, u, span);
+}
+
+/* The yaw of the keys at t, from one key's to the next's. */
+static float narrator_keys_yaw_at(const narrator_run *run, float seconds)
+{
+    int k = run->key;
+    float yaw = story_narrator_keys[k].yaw_deg;
+    if (k < run->last) {
+        float t0 = narrator_key_seconds(k), u = (seconds - t0) / (narrator_key_seconds(k + 1) - t0);
+        yaw += (story_narrator_keys[k + 1].yaw_deg - yaw) * fminf(fmaxf(u, 0), 1);
+    }
+    return yaw * NARRATOR_DEG_TO_RAD;
+}
+
+/* Facing the way of a horizontal motion dx, dz once it is faster than
+ * `brisk`; slowing to a stop, turning to the keys' yaw. */
+static float narrator_facing(float keys_yaw, float dx, float dz, float brisk)
+{
+    float moving = fminf(sqrtf(dx * dx + dz * dz) / brisk, 1);
+    moving = moving * moving * (3 - 2 * moving);
+    if (moving <= 0)
+        return keys_yaw;
+    float turn = atan2f(dx, dz) - keys_yaw;
+    turn -= 2 * MM_PI * floorf((turn + MM_PI) / (2 * MM_PI));
+    return keys_yaw + moving * turn;
 }
 
 /* The figure's limbs for a pose at film time t. */
@@ -98,24 +158,19 @@ static figure_pose narrator_figure(story_pose pose, float seconds)
 
 stage_narrator stage_narrator_at(float seconds)
 {
-    int key;
-    float yaw;
-    vec3 path = narrator_path_at(seconds, &key, &yaw);
-    story_pose pose = story_narrator_keys[key].pose;
+    narrator_run run = narrator_run_at(seconds);
+    story_pose pose = story_narrator_keys[run.key].pose;
     stage_narrator n = {.shown = pose != STORY_POSE_HIDDEN, .pose = narrator_figure(pose, seconds)};
     if (pose == STORY_POSE_JUMPING && stage_narrator_pose_at(seconds, &n.placement)) {
         vec3 at = vec3_make(n.placement.m[12], n.placement.m[13], n.placement.m[14]);
         n.carrier = mat4_placement(at, stage_plane_yaw_at(seconds), 0, 1);
         return n;
     }
-    /* Moving, they face the way they go. */
-    const float dt = 0.05f;
-    int other_key;
-    float other_yaw;
-    vec3 ahead = narrator_path_at(seconds + dt, &other_key, &other_yaw);
-    float dx = ahead.x - path.x, dz = ahead.z - path.z;
-    if (other_key == key && sqrtf(dx * dx + dz * dz) > NARRATOR_FACE_MOVING_M_S * dt)
-        yaw = atan2f(dx, dz);
+    bool airborne = narrator_airborne(story_narrator_keys[run.first].pose);
+    vec3 velocity;
+    vec3 path = narrator_curve_at(&run, seconds, airborne ? NARRATOR_OVER_SEA : NARRATOR_ABOVE_GROUND, &velocity);
+    float keys_yaw = narrator_keys_yaw_at(&run, seconds);
+    float yaw = narrator_facing(keys_yaw, velocity.x, velocity.z, NARRATOR_FACE_MOVING_M_S);
     float pitch = 0;
     float pelvis = FIGURE_LEG_M;
     switch (pose) {
@@ -138,9 +193,19 @@ stage_narrator stage_narrator_at(float seconds)
     default:
         break;
     }
-    vec3 at = vec3_make(path.x, stage_floor_height(path.x, path.z) + pelvis + path.y, path.z);
-    n.placement = mat4_placement(at, yaw, pitch, 1);
-    n.carrier = mat4_placement(vec3_make(at.x, stage_floor_height(path.x, path.z) + FIGURE_LEG_M + path.y, at.z),
-                               yaw, 0, 1);
+    float base = airborne ? path.y : stage_floor_height(path.x, path.z) + path.y;
+    n.placement = mat4_placement(vec3_make(path.x, base + pelvis, path.z), yaw, pitch, 1);
+    /* The carrier turns with the motion over a window of time, so its
+     * turning is smooth where the path's curvature changes at a key. */
+    vec3 unused, carried = narrator_curve_at(&run, seconds, airborne ? NARRATOR_OVER_SEA : NARRATOR_CARRIER_ON_FOOT,
+                                            &unused);
+    float t_first = narrator_key_seconds(run.first), t_last = narrator_key_seconds(run.last);
+    vec3 before = narrator_curve_at(&run, fmaxf(seconds - NARRATOR_CARRIER_TURN_S, t_first), NARRATOR_OVER_SEA, &unused);
+    vec3 after = narrator_curve_at(&run, fminf(seconds + NARRATOR_CARRIER_TURN_S, t_last), NARRATOR_OVER_SEA, &unused);
+    float carrier_yaw = narrator_facing(keys_yaw, after.x - before.x, after.z - before.z,
+                                        NARRATOR_FACE_MOVING_M_S * 2 * NARRATOR_CARRIER_TURN_S);
+    if (pose == STORY_POSE_TUMBLING)
+        carrier_yaw += seconds * NARRATOR_TUMBLE_YAW_RAD_S;
+    n.carrier = mat4_placement(vec3_make(carried.x, carried.y + FIGURE_LEG_M, carried.z), carrier_yaw, 0, 1);
     return n;
 }

@@ -56,7 +56,7 @@ const story_camera_key story_camera_keys[] = {
      * valley past the eastern peaks (the narrator's space: x left, z
      * ahead), then looking down as the canopy folds and they fall */
     {6, FOLLOW | STORY_FADE_WHITE, {-7, -0.5f, 13}, {0.5f, 1.2f, 0}},
-    {7.5f, 0, {-9, 0.5f, -9}, {4, 0, 12}},
+    {8, 0, {-9, 0.5f, -9}, {4, 0, 12}},
     {9.5f, 0, {6, 1, -11}, {-3, -0.5f, 12}},
     {11.5f, 0, {-7, 2, -8}, {5, -2, 12}},
     {12.25f, 0, {2, 6, -6}, {0, -3, 3}},
@@ -100,7 +100,8 @@ const story_camera_key story_camera_keys[] = {
     {56, 0, {84, 5, 2}, {84, 0, -6}},
     /* crash and credits are screens: the camera only waits */
     {56, STORY_CUT | STORY_GLITCH, {84, 12, 30}, {84, 1, -4}},
-    {60, STORY_CUT | STORY_FADE_BLACK, {84, 12, 30}, {84, 1, -4}},
+    {60, 0, {84, 12, 30}, {84, 1, -4}},
+    {60, STORY_CUT | STORY_GLITCH, {84, 12, 30}, {84, 1, -4}},
     {STORY_END_BAR, 0, {100, 20, 40}, {84, 1, -4}},
 };
 
