@@ -12,7 +12,8 @@
 #define NARRATOR_TUMBLE_YAW_RAD_S 0.9f  /* the narrator turns over in the memory... */
 #define NARRATOR_TUMBLE_PITCH_RAD_S 2.1f
 #define NARRATOR_LYING_PELVIS_M 0.13f   /* on the back: the pelvis this far up */
-#define NARRATOR_SLIP_PITCH_RAD (-1.1f) /* thrown back on the ice */
+#define NARRATOR_SLIP_PITCH_RAD (-1.1f) /* thrown back on the ice, */
+#define NARRATOR_SLIP_PELVIS_M 0.3f     /* nearly down on it */
 #define NARRATOR_FACE_MOVING_M_S 0.4f   /* faster than this, they face the way they go */
 #define NARRATOR_DEG_TO_RAD (MM_PI / 180.0f)
 #define NARRATOR_CARRIER_TURN_S 1.2f     /* the window the carrier's heading looks over, each way */
@@ -160,7 +161,8 @@ stage_narrator stage_narrator_at(float seconds)
 {
     narrator_run run = narrator_run_at(seconds);
     story_pose pose = story_narrator_keys[run.key].pose;
-    stage_narrator n = {.shown = pose != STORY_POSE_HIDDEN, .pose = narrator_figure(pose, seconds)};
+    stage_narrator n = {.shown = pose != STORY_POSE_HIDDEN, .walking = pose == STORY_POSE_WALKING,
+                        .pose = narrator_figure(pose, seconds)};
     if (pose == STORY_POSE_JUMPING && stage_narrator_pose_at(seconds, &n.placement)) {
         vec3 at = vec3_make(n.placement.m[12], n.placement.m[13], n.placement.m[14]);
         n.carrier = mat4_placement(at, stage_plane_yaw_at(seconds), 0, 1);
@@ -184,6 +186,7 @@ stage_narrator stage_narrator_at(float seconds)
         pitch = -MM_PI * 0.5f;
         break;
     case STORY_POSE_SLIPPING:
+        pelvis = NARRATOR_SLIP_PELVIS_M;
         pitch = NARRATOR_SLIP_PITCH_RAD;
         break;
     case STORY_POSE_TUMBLING:

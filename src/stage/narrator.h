@@ -23,6 +23,7 @@
 
 typedef struct stage_narrator {
     bool shown;
+    bool walking;       /* on foot and moving: leaving footprints */
     figure_pose pose;
     mat4 placement;     /* figure space to the map, tumble and fall included */
     mat4 carrier;       /* the pelvis and the heading only: x left, y up, z ahead */

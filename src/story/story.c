@@ -67,22 +67,22 @@ const story_camera_key story_camera_keys[] = {
     {19, 0, {66, 1.8f, 20}, {80, 4, -10}},
     /* journey: behind the walker, across the frozen pond, past the stone
      * and the bushes. The first mishap: a slip on the ice at bar 22.5,
-     * seen from the side. (The second, the blizzard, is in
-     * story_events.) */
-    {19, FOLLOW | STORY_FADE_BLACK, {1.5f, 0.9f, -5}, {-0.5f, 0.2f, 6}},
-    {22, 0, {1.2f, 0.8f, -4.5f}, {0, 0.2f, 6}},
-    {22.75f, 0, {-6, 0.6f, 2}, {0, -0.4f, 0}},
-    {24.25f, 0, {-5, 0.6f, -1}, {0, -0.2f, 1}},
-    {25.5f, 0, {1.2f, 0.9f, -5}, {0, 0.2f, 6}},
-    {34, 0, {1.5f, 0.9f, -5}, {0, 0.3f, 6}},
+     * cut to from the side; then behind them again. (The second, the
+     * blizzard, is in story_events.) */
+    {19, FOLLOW | STORY_FADE_BLACK, {1.5f, 1.7f, -5.5f}, {-0.5f, -0.9f, 6}},
+    {22.5f, 0, {1.2f, 1.5f, -5}, {0, -0.8f, 6}},
+    {22.5f, STORY_CUT, {33, 1.0f, 20}, {37.6f, 0.3f, 14.6f}},
+    {24.5f, 0, {33.5f, 1.2f, 20.5f}, {38, 0.5f, 14.2f}},
+    {24.5f, FOLLOW, {1.2f, 1.7f, -5.5f}, {0, -0.9f, 6}},
+    {34, 0, {1.5f, 1.8f, -6}, {0, -0.8f, 6}},
     /* missing-mesh: the placeholder where the chalet should be, the
      * narrator before it */
     {34, STORY_CUT, {75, 1.7f, 19}, {84, 2.5f, -4}},
     {41, 0, {86, 2.2f, 20}, {83, 2.5f, -4}},
     /* memory: searching along the shore, finding the marked spot and
      * stepping into it as the bar of the fall comes */
-    {41, FOLLOW | STORY_FADE_BLACK, {2, 1.2f, -5}, {0, 0, 6}},
-    {45, 0, {1.5f, 1.4f, -4.5f}, {0, -0.3f, 5}},
+    {41, FOLLOW | STORY_FADE_BLACK, {2, 1.8f, -5.5f}, {0, -0.9f, 6}},
+    {45, 0, {1.5f, 1.8f, -5}, {0, -0.8f, 5}},
     {46.5f, 0, {-4, 1.6f, 0.5f}, {0, -0.8f, 1}},
     {47, 0, {-3.5f, 1.8f, 0.5f}, {0, -1.8f, 0.5f}},
     /* fall: turning over and over with the narrator, the ones and zeros
@@ -124,10 +124,8 @@ const story_narrator_key story_narrator_keys[] = {
     {16, 0, STORY_POSE_STANDING, {72, 0, 10}, 140},
     {17, 0, STORY_POSE_STANDING, {72, 0, 10}, 120},
     /* journey: round the pond, slipping on the ice, on through the snow */
-    {19, STORY_CUT, STORY_POSE_WALKING, {27, 0, 36}, 150},
-    {22.4f, 0, STORY_POSE_WALKING, {37, 0, 15}, 150},
-    {22.5f, 0, STORY_POSE_SLIPPING, {37.3f, -0.7f, 14.6f}, 150},
-    {24.3f, 0, STORY_POSE_SLIPPING, {37.6f, -0.7f, 14.2f}, 150},
+    {19, STORY_CUT, STORY_POSE_WALKING, {19, 0, 4}, 60},
+    {22.5f, 0, STORY_POSE_SLIPPING, {37.3f, 0, 14.6f}, 150},
     {24.5f, 0, STORY_POSE_WALKING, {38, 0, 14}, 110},
     {26, 0, STORY_POSE_WALKING, {45, 0, 11}, 100},
     {30, 0, STORY_POSE_WALKING, {63, 0, 18}, 80},

@@ -5,7 +5,9 @@
 #include "scene/figure.h"
 #include "scene/plane.h"
 #include "stage/flight.h"
+#include "stage/land.h"
 #include "stage/narrator.h"
+#include "story/story.h"
 
 #define SMOKE_SEED 13
 
@@ -79,31 +81,86 @@ static void narrator_step(model *m, float dt, void *context)
     narrator_follow(m, world_step_seconds(context));
 }
 
-/* Built standing; every frame reposes it (narrator_update). */
+/* Footprints: a print in the snow at every step the narrator takes on
+ * foot, laid down as they walk; in the mesh after the figure, in map
+ * space, in the order they are made. */
+#define FOOTPRINT_MAX 160
+#define FOOTPRINT_STEP_S 0.5556f        /* a step: half a stride (stage/narrator.c) */
+#define FOOTPRINT_HALF vec3_make(0.07f, 0, 0.16f)
+#define FOOTPRINT_SIDE_M 0.11f          /* either side of the path */
+#define FOOTPRINT_LIFT_M 0.03f          /* above the snow, so it shows */
+#define FIGURE_VERTICES (FIGURE_PARTS * FIGURE_VERTICES_PER_PART)
+#define FIGURE_INDICES (FIGURE_PARTS * 36)
+
+static float footprint_seconds[FOOTPRINT_MAX];
+static int footprint_count;
+
+static void build_footprints(geometry *g)
+{
+    const float pressed[4] = {0.5f, 0.56f, 0.7f, 1};
+    footprint_count = 0;
+    int side = 0;
+    for (float t = 0; t < story_end_seconds && footprint_count < FOOTPRINT_MAX; t += FOOTPRINT_STEP_S) {
+        stage_narrator n = stage_narrator_at(t);
+        if (!n.shown || !n.walking)
+            continue;
+        side = !side;
+        const float *m = n.placement.m;
+        vec3 ahead = vec3_make(m[8], 0, m[10]), left = vec3_make(m[0], 0, m[2]);
+        vec3 at = vec3_add(vec3_make(m[12], 0, m[14]), vec3_scale(left, side ? FOOTPRINT_SIDE_M : -FOOTPRINT_SIDE_M));
+        at.y = stage_floor_height(at.x, at.z) + FOOTPRINT_LIFT_M;
+        vec3 u = vec3_scale(left, FOOTPRINT_HALF.x), v = vec3_scale(ahead, FOOTPRINT_HALF.z);
+        const vec3 up = vec3_make(0, 1, 0);
+        uint32_t first = geometry_vertex(g, vec3_sub(vec3_sub(at, u), v), up, pressed);
+        geometry_vertex(g, vec3_sub(vec3_add(at, u), v), up, pressed);
+        geometry_vertex(g, vec3_add(vec3_add(at, u), v), up, pressed);
+        geometry_vertex(g, vec3_add(vec3_sub(at, u), v), up, pressed);
+        /* Counter-clockwise seen from above either way round: both faces. */
+        geometry_triangle(g, first, first + 1, first + 2);
+        geometry_triangle(g, first, first + 2, first + 3);
+        footprint_seconds[footprint_count++] = t;
+    }
+}
+
+/* Built standing, the prints after it; every frame reposes the figure
+ * (narrator_update). */
 static void build_narrator(geometry *g)
 {
     figure_build_geometry(&(figure_pose){0}, g);
+    build_footprints(g);
 }
 
-/* The figure in the step's pose: only the vertices change, the triangles
- * are the same for every pose. */
+/* The figure in the step's pose: only its vertices change, the triangles
+ * are the same for every pose, and the prints stay. */
 static void narrator_update(const film_world *world, const film_gpu *gpu)
 {
     const film_dynamic_mesh *body = &gpu->dynamic[FILM_OBJECT_NARRATOR];
     stage_narrator narrator = stage_narrator_at(world_step_seconds(world));
-    geometry g = geometry_make(body->vertices, body->vertex_count, 0, 0);
+    geometry g = geometry_make(body->vertices, FIGURE_VERTICES, 0, 0);
     figure_build_geometry(&narrator.pose, &g);
     gfx_mesh_update_vertices(&gpu->meshes[FILM_OBJECT_NARRATOR], body->vertices, body->vertex_count);
 }
 
 static void narrator_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
+    const gfx_mesh *mesh = &frame->gpu->meshes[FILM_OBJECT_NARRATOR];
+    /* The prints made so far (they are in the order they were made). */
+    int made = 0;
+    while (made < footprint_count && footprint_seconds[made] <= view->time_seconds)
+        made++;
+    if (made && render_current_pass() == RENDER_PASS_COLOR) {
+        const render_material snow = {.tint = {1, 1, 1, 1}, .double_sided = true, .no_shadow = true};
+        const int first = FIGURE_INDICES, count = made * 6;
+        const mat4 map = mat4_identity();
+        render_mesh_runs(mesh, &first, &count, 1, &map, &snow);
+    }
     stage_narrator narrator = stage_narrator_at(view->time_seconds);
     if (!narrator.shown)
         return;
     /* The canopy's cells are thin: seen edge-on from inside, both faces. */
     const render_material cloth = {.tint = {1, 1, 1, 1}, .double_sided = true};
-    render_mesh(&frame->gpu->meshes[FILM_OBJECT_NARRATOR], &narrator.placement, &cloth);
+    const int first = 0, count = FIGURE_INDICES;
+    render_mesh_runs(mesh, &first, &count, 1, &narrator.placement, &cloth);
 }
 
 static const model_class narrator_class = {"narrator", narrator_reset, narrator_step, narrator_draw, 0};
