@@ -74,6 +74,7 @@ static void transition_glitch(float seconds, float amount, gfx_viewport view)
     transition_near(seconds, &cut);
     float since = seconds - cut;
     uint32_t slot = (uint32_t)(int32_t)floorf(fabsf(since) * GLITCH_CHANGES_PER_S) * 2 + (since < 0);
+    slot += transition_hash((uint32_t)(int32_t)floorf(cut * GLITCH_CHANGES_PER_S));   /* each cut its own */
     float w = (float)view.width, h = (float)view.height;
     for (uint32_t i = 0; i < GLITCH_BANDS; i++) {
         uint32_t seed = slot * GLITCH_BANDS + i;

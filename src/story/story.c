@@ -91,11 +91,11 @@ const story_camera_key story_camera_keys[] = {
     {49, 0, {3, -2, 2.5f}, {0, 0.5f, 0}},
     {51, 0, {-3, 3, 2}, {0, 0, 0}},
     {53, 0, {0.5f, 4.5f, -2.5f}, {0, -2, 1}},
-    /* segfault: dropping with the narrator onto the giant 2 lying below,
-     * its top away from the camera; the impact is a flash and a cut to
-     * the narrator lying on it */
-    {53, FOLLOW, {0, 5, -3}, {0, -20, 2.5f}},
-    {54, 0, {0, 3, -2}, {0, -6, 1.5f}},
+    /* segfault: high over the giant 2 lying below, whole and the right
+     * way up, the narrator falling away onto it; the impact is a flash
+     * and a cut to them lying on it */
+    {53, STORY_CUT, {84, 36, 6}, {84, 0, -2.5f}},
+    {54, 0, {84, 30, 4.5f}, {84, 0, -2.5f}},
     {54, STORY_CUT | STORY_FADE_WHITE, {84, 7, 4}, {84, 0, -6}},
     {56, 0, {84, 5, 2}, {84, 0, -6}},
     /* crash and credits are screens: the camera only waits */
@@ -141,7 +141,7 @@ const story_narrator_key story_narrator_keys[] = {
     /* fall: turning over in the ones and zeros */
     {47, STORY_CUT, STORY_POSE_TUMBLING, {84, 40, 10}, 0},
     /* segfault: onto the 2, head first towards its top (-z) */
-    {53, STORY_CUT, STORY_POSE_FALLING, {84, 58, 2}, 180},
+    {53, STORY_CUT, STORY_POSE_FALLING, {84, 28, 1}, 180},
     {54, 0, STORY_POSE_LYING, {84, 0.35f, -3}, 180},
     {56, STORY_CUT, STORY_POSE_HIDDEN, {84, 0, -3}, 180},
 };
