@@ -69,20 +69,20 @@ const story_camera_key story_camera_keys[] = {
      * and the bushes. The first mishap: a slip on the ice at bar 22.5,
      * cut to from the side; then behind them again. (The second, the
      * blizzard, is in story_events.) */
-    {19, FOLLOW | STORY_FADE_BLACK, {1.5f, 1.7f, -5.5f}, {-0.5f, -0.9f, 6}},
-    {22.5f, 0, {1.2f, 1.5f, -5}, {0, -0.8f, 6}},
+    {19, FOLLOW | STORY_FADE_BLACK, {1.5f, 0.4f, -6.5f}, {-0.5f, 0.1f, 8}},
+    {22.5f, 0, {1.2f, 0.4f, -6}, {0, 0.1f, 8}},
     {22.5f, STORY_CUT, {33, 1.0f, 20}, {37.6f, 0.3f, 14.6f}},
     {24.5f, 0, {33.5f, 1.2f, 20.5f}, {38, 0.5f, 14.2f}},
-    {24.5f, FOLLOW, {1.2f, 1.7f, -5.5f}, {0, -0.9f, 6}},
-    {34, 0, {1.5f, 1.8f, -6}, {0, -0.8f, 6}},
+    {24.5f, FOLLOW, {1.2f, 0.4f, -6.5f}, {0, 0.1f, 8}},
+    {34, 0, {1.5f, 0.5f, -7}, {0, 0.1f, 8}},
     /* missing-mesh: the placeholder where the chalet should be, the
      * narrator before it */
     {34, STORY_CUT, {75, 1.7f, 19}, {84, 2.5f, -4}},
     {41, 0, {86, 2.2f, 20}, {83, 2.5f, -4}},
     /* memory: searching along the shore, finding the marked spot and
      * stepping into it as the bar of the fall comes */
-    {41, FOLLOW | STORY_FADE_BLACK, {2, 1.8f, -5.5f}, {0, -0.9f, 6}},
-    {45, 0, {1.5f, 1.8f, -5}, {0, -0.8f, 5}},
+    {41, FOLLOW | STORY_FADE_BLACK, {2, 0.4f, -6.5f}, {0, 0.1f, 8}},
+    {45, 0, {1.5f, 0.5f, -6}, {0, 0, 6}},
     {46.5f, 0, {-4, 1.6f, 0.5f}, {0, -0.8f, 1}},
     {47, 0, {-3.5f, 1.8f, 0.5f}, {0, -1.8f, 0.5f}},
     /* fall: turning over and over with the narrator, the ones and zeros
