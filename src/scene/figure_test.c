@@ -116,6 +116,71 @@ static void jacket_is_warm_and_the_rest_dark(void **state)
     test_mesh_free(&m);
 }
 
+/* Poses the film uses and odd ones: striding, arms up to the lines,
+ * sitting, spread-eagled, the canopy half open. */
+static const figure_pose test_poses[] = {
+    {0},
+    {.arm_swing = 0.3f, .leg_swing = 0.42f},
+    {.arm_swing = -0.3f, .leg_swing = -0.42f},
+    {.arm_spread = 2.75f, .leg_lift = 0.15f, .canopy = 1},
+    {.arm_spread = 2.4f, .arm_lift = 0.5f, .leg_lift = 0.9f, .leg_spread = 0.25f},
+    {.arm_spread = 1.9f, .arm_swing = 0.2f, .leg_spread = 0.45f, .leg_swing = 0.15f, .canopy = 0.5f},
+};
+#define TEST_POSE_COUNT (int)(sizeof test_poses / sizeof test_poses[0])
+
+/* Arms and legs keep their length in every pose: joints turn, bones do
+ * not stretch; and every pose builds the same mesh size, so one mesh can
+ * be reposed in place. */
+static void limbs_keep_their_length_and_the_mesh_its_size_in_every_pose(void **state)
+{
+    geometry standing = geometry_make(0, 0, 0, 0);
+    figure_build_geometry(&test_poses[0], &standing);
+    for (int i = 0; i < TEST_POSE_COUNT; i++) {
+        figure_skeleton s = figure_skeleton_of(&test_poses[i]);
+        for (int side = 0; side < 2; side++) {
+            assert_float_equal(vec3_length(vec3_sub(s.hand[side], s.shoulder[side])), FIGURE_ARM_M, 1e-4f);
+            assert_float_equal(vec3_length(vec3_sub(s.sole[side], s.hip[side])), FIGURE_LEG_M, 1e-4f);
+        }
+        geometry counting = geometry_make(0, 0, 0, 0);
+        figure_build_geometry(&test_poses[i], &counting);
+        assert_int_equal(counting.vertex_count, standing.vertex_count);
+        assert_int_equal(counting.index_count, standing.index_count);
+    }
+}
+
+/* figure_lowest_y is where the mesh really ends below, so the stage can
+ * stand the figure with its lower foot on the snow. */
+static void the_lowest_point_is_the_meshs_lowest_vertex(void **state)
+{
+    for (int i = 0; i < TEST_POSE_COUNT; i++) {
+        test_mesh m = build(&test_poses[i]);
+        assert_float_equal(measure(&m).min.y, figure_lowest_y(&test_poses[i]), 1e-4f);
+        test_mesh_free(&m);
+    }
+    /* A stride lifts the pelvis' height above the soles less than
+     * standing: the front foot reaches forward, not down. */
+    assert_true(-figure_lowest_y(&test_poses[1]) < -figure_lowest_y(&test_poses[0]) - 0.02f);
+}
+
+/* Open, the canopy spans wider than a person is tall, high overhead;
+ * packed, nothing of it rises above the cap or spreads past the
+ * shoulders. */
+static void the_canopy_opens_overhead_and_packs_on_the_back(void **state)
+{
+    test_mesh open = build(&(figure_pose){.arm_spread = 2.75f, .canopy = 1});
+    extent o = measure(&open);
+    assert_true(o.max.y > FIGURE_CANOPY_M - 0.2f && o.max.y < FIGURE_CANOPY_M + 0.3f);
+    assert_true(o.max.x - o.min.x > 4.0f);
+    test_mesh packed = build(&(figure_pose){0});
+    extent p = measure(&packed);
+    assert_true(p.max.y <= FIGURE_HEIGHT_M - FIGURE_LEG_M + 1e-4f);
+    assert_true(p.max.x - p.min.x < 0.75f);
+    /* The pack sits behind the torso (the figure faces +z). */
+    assert_true(p.min.z < -0.2f);
+    test_mesh_free(&open);
+    test_mesh_free(&packed);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -124,6 +189,9 @@ int main(void)
         cmocka_unit_test(spread_arms_and_legs_widen_the_figure),
         cmocka_unit_test(a_stride_moves_one_foot_forward_and_one_back),
         cmocka_unit_test(jacket_is_warm_and_the_rest_dark),
+        cmocka_unit_test(limbs_keep_their_length_and_the_mesh_its_size_in_every_pose),
+        cmocka_unit_test(the_lowest_point_is_the_meshs_lowest_vertex),
+        cmocka_unit_test(the_canopy_opens_overhead_and_packs_on_the_back),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }

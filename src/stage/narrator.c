@@ -9,7 +9,7 @@
 #define NARRATOR_STRIDE_HZ 0.9f         /* strides a second, each two steps */
 #define NARRATOR_STRIDE_RAD 0.42f       /* a leg's swing forward and back */
 #define NARRATOR_ARM_SWING_RAD 0.32f
-#define NARRATOR_TUMBLE_YAW_RAD_S 0.9f  /* the narrator turns over in the memory... */
+#define NARRATOR_TUMBLE_YAW_RAD_S 1.3f  /* the narrator turns over in the memory... */
 #define NARRATOR_TUMBLE_PITCH_RAD_S 2.1f
 #define NARRATOR_LYING_PELVIS_M 0.13f   /* on the back: the pelvis this far up */
 #define NARRATOR_SLIP_PITCH_RAD (-1.1f) /* thrown back on the ice, */
@@ -197,6 +197,14 @@ stage_narrator stage_narrator_at(float seconds)
         break;
     }
     float base = airborne ? path.y : stage_floor_height(path.x, path.z) + path.y;
+    if (!airborne && pelvis != FIGURE_LEG_M && pitch == 0) {
+        /* On their feet: the ground under the lower sole, not under the
+         * pelvis, on a slope. */
+        figure_skeleton bones = figure_skeleton_of(&n.pose);
+        vec3 sole = bones.sole[bones.sole[1].y < bones.sole[0].y];
+        float c = cosf(yaw), s = sinf(yaw);
+        base = stage_floor_height(path.x + sole.x * c + sole.z * s, path.z - sole.x * s + sole.z * c) + path.y;
+    }
     n.placement = mat4_placement(vec3_make(path.x, base + pelvis, path.z), yaw, pitch, 1);
     /* The carrier turns with the motion over a window of time, so its
      * turning is smooth where the path's curvature changes at a key. */

@@ -79,18 +79,19 @@ const story_camera_key story_camera_keys[] = {
      * narrator before it */
     {34, STORY_CUT, {75, 1.7f, 19}, {84, 2.5f, -4}},
     {41, 0, {86, 2.2f, 20}, {83, 2.5f, -4}},
-    /* memory: searching along the shore, finding the marked spot and
-     * stepping into it as the bar of the fall comes */
+    /* memory: searching along the shore, finding the marked spot, and a
+     * cut to the side as they step into it and the bar of the fall comes */
     {41, FOLLOW | STORY_FADE_BLACK, {2, 0.4f, -6.5f}, {0, 0.1f, 8}},
     {45, 0, {1.5f, 0.5f, -6}, {0, 0, 6}},
-    {46.5f, 0, {-4, 1.6f, 0.5f}, {0, -0.8f, 1}},
+    {46.5f, 0, {1.5f, 0.6f, -6}, {0, 0, 6}},
+    {46.5f, FOLLOW, {-4, 1.6f, 0.5f}, {0, -0.8f, 1}},
     {47, 0, {-3.5f, 1.8f, 0.5f}, {0, -1.8f, 0.5f}},
     /* fall: turning over and over with the narrator, the ones and zeros
      * streaming past */
-    {47, FOLLOW | STORY_GLITCH, {0, 4, -3}, {0, 0, 0}},
-    {49, 0, {3, -2, 2.5f}, {0, 0.5f, 0}},
-    {51, 0, {-3, 3, 2}, {0, 0, 0}},
-    {53, 0, {0.5f, 4.5f, -2.5f}, {0, -2, 1}},
+    {47, FOLLOW | STORY_GLITCH, {-4.5f, 3, 0}, {0, 0, 0}},
+    {49, 0, {0, -2.5f, 4.5f}, {0, 0.3f, 0}},
+    {51, 0, {4.5f, 3, 0}, {0, 0, 0}},
+    {53, 0, {0, 2, -4.5f}, {0, -0.3f, 0}},
     /* segfault: high over the giant 2 lying below, whole and the right
      * way up, the narrator falling away onto it; the impact is a flash
      * and a cut to them lying on it */
@@ -135,8 +136,8 @@ const story_narrator_key story_narrator_keys[] = {
     /* memory: along the shore to the marked spot, and in */
     {41, STORY_CUT, STORY_POSE_WALKING, {56, 0, 22}, 300},
     {44, 0, STORY_POSE_WALKING, {40, 0, 31}, 290},
-    {46.25f, 0, STORY_POSE_WALKING, {31, 0, 34}, 270},
-    {46.5f, 0, STORY_POSE_STEPPING, {29.5f, 0, 34}, 270},
+    {46.5f, 0, STORY_POSE_WALKING, {29.5f, 0, 34}, 270},
+    {46.5f, STORY_CUT, STORY_POSE_STEPPING, {29.5f, 0, 34}, 270},
     {47, 0, STORY_POSE_STEPPING, {28.2f, -2.4f, 34}, 270},
     /* fall: turning over in the ones and zeros */
     {47, STORY_CUT, STORY_POSE_TUMBLING, {84, 40, 10}, 0},
