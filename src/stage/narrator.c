@@ -1,6 +1,7 @@
 #include "stage/narrator.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "stage/flight.h"
 #include "stage/land.h"
@@ -16,7 +17,7 @@
 #define NARRATOR_SLIP_PELVIS_M 0.3f     /* nearly down on it */
 #define NARRATOR_FACE_MOVING_M_S 0.4f   /* faster than this, they face the way they go */
 #define NARRATOR_DEG_TO_RAD (MM_PI / 180.0f)
-#define NARRATOR_CARRIER_TURN_S 1.2f     /* the window the carrier's heading looks over, each way */
+#define NARRATOR_TURN_WINDOW_S 1.2f     /* the heading looks this far back and ahead */
 
 vec3 stage_curve_point(vec3 p0, vec3 m0, vec3 p1, vec3 m1, float u, float span)
 {
@@ -84,25 +85,20 @@ static vec3 narrator_key_tangent(int k, const narrator_run *run, narrator_height
                       1.0f / (narrator_key_seconds(after) - narrator_key_seconds(before)));
 }
 
-/* The run's curve at t (held at its ends), and its velocity. */
-static vec3 narrator_curve_at(const narrator_run *run, float seconds, narrator_heights heights, vec3 *velocity)
+/* The run's curve at t, held at its ends. */
+static vec3 narrator_curve_at(const narrator_run *run, float seconds, narrator_heights heights)
 {
+    float t_first = narrator_key_seconds(run->first), t_last = narrator_key_seconds(run->last);
+    seconds = fminf(fmaxf(seconds, t_first), t_last);
     int k = run->first;
     while (k < run->last && narrator_key_seconds(k + 1) <= seconds)
         k++;
-    *velocity = vec3_make(0, 0, 0);
-    if (k == run->last || seconds <= narrator_key_seconds(k))
+    if (k == run->last)
         return narrator_key_place(k, heights);
     float t0 = narrator_key_seconds(k), span = narrator_key_seconds(k + 1) - t0;
-    float u = fminf((seconds - t0) / span, 1);
-    vec3 p0 = narrator_key_place(k, heights), p1 = narrator_key_place(k + 1, heights);
-    vec3 m0 = narrator_key_tangent(k, run, heights), m1 = narrator_key_tangent(k + 1, run, heights);
-    /* The curve's derivative, from the keys' difference rather than the
-     * difference of two far-off points, which float rounding would
-     * shake. */
-    float d01 = 6 * u * (1 - u), d10 = 3 * u * u - 4 * u + 1, d11 = 3 * u * u - 2 * u;
-    *velocity = vec3_add(vec3_scale(vec3_sub(p1, p0), d01 / span), vec3_add(vec3_scale(m0, d10), vec3_scale(m1, d11)));
-    return stage_curve_point(p0, m0, p1, m1, u, span);
+    return stage_curve_point(narrator_key_place(k, heights), narrator_key_tangent(k, run, heights),
+                             narrator_key_place(k + 1, heights), narrator_key_tangent(k + 1, run, heights),
+                             (seconds - t0) / span, span);
 }
 
 /* The yaw of the keys at t, from one key's to the next's. */
@@ -130,31 +126,43 @@ static float narrator_facing(float keys_yaw, float dx, float dz, float brisk)
     return keys_yaw + moving * turn;
 }
 
-/* The figure's limbs for a pose at film time t. */
+/* Each pose's limbs (figure.h), and how far each limb beats to and fro
+ * about them: the stride walking, the wind falling, the flailing of the
+ * tumble. */
+static const figure_pose narrator_poses[] = {
+    [STORY_POSE_JUMPING] = {.arm_spread = 1.9f, .arm_swing = 0.2f, .leg_spread = 0.45f},
+    [STORY_POSE_HANGING] = {.arm_spread = 2.75f, .leg_lift = 0.15f, .canopy = 1},
+    [STORY_POSE_FALLING] = {.arm_spread = 1.9f, .arm_swing = 0.2f, .leg_spread = 0.45f},
+    [STORY_POSE_STANDING] = {.arm_spread = 0.12f},
+    [STORY_POSE_WALKING] = {.arm_spread = 0.1f},
+    [STORY_POSE_SLIPPING] = {.arm_spread = 2.4f, .arm_lift = 0.5f, .leg_spread = 0.25f, .leg_lift = 0.9f},
+    [STORY_POSE_STEPPING] = {.arm_spread = 0.5f, .leg_swing = 0.55f},
+    [STORY_POSE_TUMBLING] = {.arm_spread = 1.6f, .leg_spread = 0.5f},
+    [STORY_POSE_LYING] = {.arm_spread = 1.3f, .leg_spread = 0.3f},
+};
+static const figure_pose narrator_beats[] = {
+    [STORY_POSE_JUMPING] = {.arm_spread = 0.12f, .leg_swing = 0.15f},
+    [STORY_POSE_HANGING] = {.leg_swing = 0.12f},
+    [STORY_POSE_FALLING] = {.arm_spread = 0.12f, .leg_swing = 0.15f},
+    [STORY_POSE_WALKING] = {.arm_swing = NARRATOR_ARM_SWING_RAD, .leg_swing = NARRATOR_STRIDE_RAD},
+    [STORY_POSE_TUMBLING] = {.arm_spread = 0.5f, .arm_swing = 0.4f, .leg_spread = 0.3f, .leg_swing = 0.4f},
+};
+
+/* The figure's limbs for a pose at film time t: every field of the
+ * pose is a float (figure.h), each beating by its own amount. */
 static figure_pose narrator_figure(story_pose pose, float seconds)
 {
-    float stride = sinf(seconds * 2 * MM_PI * NARRATOR_STRIDE_HZ);
-    switch (pose) {
-    case STORY_POSE_HANGING:
-        return (figure_pose){.arm_spread = 2.75f, .leg_swing = 0.12f * stride, .leg_lift = 0.15f, .canopy = 1};
-    case STORY_POSE_STANDING:
-        return (figure_pose){.arm_spread = 0.12f};
-    case STORY_POSE_WALKING:
-        return (figure_pose){.arm_spread = 0.1f, .arm_swing = NARRATOR_ARM_SWING_RAD * stride,
-                             .leg_swing = NARRATOR_STRIDE_RAD * stride};
-    case STORY_POSE_SLIPPING:
-        return (figure_pose){.arm_spread = 2.4f, .arm_lift = 0.5f, .leg_lift = 0.9f, .leg_spread = 0.25f};
-    case STORY_POSE_STEPPING:
-        return (figure_pose){.arm_spread = 0.5f, .leg_swing = 0.55f};
-    case STORY_POSE_TUMBLING:
-        return (figure_pose){.arm_spread = 1.6f + 0.5f * sinf(seconds * 3.1f), .arm_swing = 0.4f * sinf(seconds * 2.3f),
-                             .leg_spread = 0.5f + 0.3f * sinf(seconds * 2.3f), .leg_swing = 0.4f * sinf(seconds * 1.7f)};
-    case STORY_POSE_LYING:
-        return (figure_pose){.arm_spread = 1.3f, .leg_spread = 0.3f};
-    default: /* jumping and falling: spread-eagled, limbs beating in the wind */
-        return (figure_pose){.arm_spread = 1.9f + 0.12f * stride, .arm_swing = 0.2f, .leg_spread = 0.45f,
-                             .leg_swing = 0.15f * stride};
-    }
+    enum { FIELDS = sizeof(figure_pose) / sizeof(float) };
+    float limbs[FIELDS], swing[FIELDS] = {0};
+    memcpy(limbs, &narrator_poses[pose], sizeof limbs);
+    if ((size_t)pose < sizeof narrator_beats / sizeof narrator_beats[0])
+        memcpy(swing, &narrator_beats[pose], sizeof swing);
+    float beat = sinf(seconds * 2 * MM_PI * NARRATOR_STRIDE_HZ);
+    for (int i = 0; i < FIELDS; i++)
+        limbs[i] += swing[i] * beat;
+    figure_pose posed;
+    memcpy(&posed, limbs, sizeof posed);
+    return posed;
 }
 
 stage_narrator stage_narrator_at(float seconds)
@@ -169,10 +177,15 @@ stage_narrator stage_narrator_at(float seconds)
         return n;
     }
     bool airborne = narrator_airborne(story_narrator_keys[run.first].pose);
-    vec3 velocity;
-    vec3 path = narrator_curve_at(&run, seconds, airborne ? NARRATOR_OVER_SEA : NARRATOR_ABOVE_GROUND, &velocity);
-    float keys_yaw = narrator_keys_yaw_at(&run, seconds);
-    float yaw = narrator_facing(keys_yaw, velocity.x, velocity.z, NARRATOR_FACE_MOVING_M_S);
+    vec3 path = narrator_curve_at(&run, seconds, airborne ? NARRATOR_OVER_SEA : NARRATOR_ABOVE_GROUND);
+    /* They face the way they go over a window of time (its points far
+     * apart, so float rounding cannot shake the heading), which also
+     * turns them smoothly where the path's curvature changes at a key;
+     * slowing to a stop, they turn to the keys' yaw. */
+    vec3 before = narrator_curve_at(&run, seconds - NARRATOR_TURN_WINDOW_S, NARRATOR_OVER_SEA);
+    vec3 after = narrator_curve_at(&run, seconds + NARRATOR_TURN_WINDOW_S, NARRATOR_OVER_SEA);
+    float yaw = narrator_facing(narrator_keys_yaw_at(&run, seconds), after.x - before.x, after.z - before.z,
+                                NARRATOR_FACE_MOVING_M_S * 2 * NARRATOR_TURN_WINDOW_S);
     float pitch = 0;
     float pelvis = FIGURE_LEG_M;
     switch (pose) {
@@ -206,17 +219,7 @@ stage_narrator stage_narrator_at(float seconds)
         base = stage_floor_height(path.x + sole.x * c + sole.z * s, path.z - sole.x * s + sole.z * c) + path.y;
     }
     n.placement = mat4_placement(vec3_make(path.x, base + pelvis, path.z), yaw, pitch, 1);
-    /* The carrier turns with the motion over a window of time, so its
-     * turning is smooth where the path's curvature changes at a key. */
-    vec3 unused, carried = narrator_curve_at(&run, seconds, airborne ? NARRATOR_OVER_SEA : NARRATOR_CARRIER_ON_FOOT,
-                                            &unused);
-    float t_first = narrator_key_seconds(run.first), t_last = narrator_key_seconds(run.last);
-    vec3 before = narrator_curve_at(&run, fmaxf(seconds - NARRATOR_CARRIER_TURN_S, t_first), NARRATOR_OVER_SEA, &unused);
-    vec3 after = narrator_curve_at(&run, fminf(seconds + NARRATOR_CARRIER_TURN_S, t_last), NARRATOR_OVER_SEA, &unused);
-    float carrier_yaw = narrator_facing(keys_yaw, after.x - before.x, after.z - before.z,
-                                        NARRATOR_FACE_MOVING_M_S * 2 * NARRATOR_CARRIER_TURN_S);
-    if (pose == STORY_POSE_TUMBLING)
-        carrier_yaw += seconds * NARRATOR_TUMBLE_YAW_RAD_S;
-    n.carrier = mat4_placement(vec3_make(carried.x, carried.y + FIGURE_LEG_M, carried.z), carrier_yaw, 0, 1);
+    vec3 carried = narrator_curve_at(&run, seconds, airborne ? NARRATOR_OVER_SEA : NARRATOR_CARRIER_ON_FOOT);
+    n.carrier = mat4_placement(vec3_make(carried.x, carried.y + FIGURE_LEG_M, carried.z), yaw, 0, 1);
     return n;
 }
