@@ -1,8 +1,10 @@
 #include "frame/transition.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 
+#include "gen/random.h"
 #include "render/render.h"
 #include "story/story.h"
 
@@ -46,43 +48,29 @@ float transition_amount_at(float seconds, int *kind)
     return amount;
 }
 
-/* A well-mixed 32-bit hash (the bands are random-looking yet the same at
- * the same film time). */
-static uint32_t transition_hash(uint32_t x)
-{
-    x ^= x >> 16;
-    x *= 0x7feb352dU;
-    x ^= x >> 15;
-    x *= 0x846ca68bU;
-    return x ^ (x >> 16);
-}
-
-static float transition_unit(uint32_t seed)
-{
-    return (float)(transition_hash(seed) >> 8) * (1.0f / 16777216.0f);
-}
-
 /* Torn lines of the picture: bands shifted sideways in the colours of a
- * broken signal, more of them the nearer the cut. */
+ * broken signal, more of them the nearer the cut. The bands are drawn
+ * from the project's generator seeded by the cut and the moment, counted
+ * from the cut outwards, so they jump away from it and never on it, and
+ * are the same at the same film time. */
 static void transition_glitch(float seconds, float amount, gfx_viewport view)
 {
     static const float colors[4][4] = {
         {1, 0, 1, 0.85f}, {0.2f, 1, 0.4f, 0.85f}, {0, 0, 0, 0.9f}, {0.9f, 0.95f, 1, 0.8f}};
-    /* Counted from the cut outwards, so the bands jump away from it and
-     * never on it. */
     float cut = 0;
     transition_near(seconds, &cut);
     float since = seconds - cut;
-    uint32_t slot = (uint32_t)(int32_t)floorf(fabsf(since) * GLITCH_CHANGES_PER_S) * 2 + (since < 0);
-    slot += transition_hash((uint32_t)(int32_t)floorf(cut * GLITCH_CHANGES_PER_S));   /* each cut its own */
+    rng_state rng;
+    rng_seed(&rng, (uint64_t)(int64_t)floorf(cut * GLITCH_CHANGES_PER_S) * 4096 +
+                       (uint64_t)floorf(fabsf(since) * GLITCH_CHANGES_PER_S) * 2 + (since < 0));
     float w = (float)view.width, h = (float)view.height;
-    for (uint32_t i = 0; i < GLITCH_BANDS; i++) {
-        uint32_t seed = slot * GLITCH_BANDS + i;
-        if (transition_unit(seed * 5) > amount)
-            continue;
-        float y = transition_unit(seed * 5 + 1) * h, height = (0.01f + 0.07f * transition_unit(seed * 5 + 2)) * h;
-        float shift = (transition_unit(seed * 5 + 3) - 0.5f) * GLITCH_SHIFT_OF_WIDTH * w;
-        render_screen_rect(view, shift, y, w, height, colors[transition_hash(seed * 5 + 4) & 3]);
+    for (int i = 0; i < GLITCH_BANDS; i++) {
+        bool shown = rng_float(&rng, 0, 1) < amount;
+        float y = rng_float(&rng, 0, h), height = rng_float(&rng, 0.01f, 0.08f) * h;
+        float shift = rng_float(&rng, -0.5f, 0.5f) * GLITCH_SHIFT_OF_WIDTH * w;
+        const float *color = colors[rng_next_u32(&rng) & 3];
+        if (shown)
+            render_screen_rect(view, shift, y, w, height, color);
     }
 }
 
