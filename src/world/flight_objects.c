@@ -209,12 +209,13 @@ const world_object_desc world_plane_object = {
 /* A box round the engine the trail of the last seconds stays in (the plane
  * flies 11 m/s); older puffs outside it are thin by then. */
 const world_object_desc world_smoke_object = {.kind = &smoke_class, .bounds = {{-40, -10, -40}, {40, 20, 40}}};
-/* Round the pelvis, the open canopy overhead and the figure tumbling in
- * any direction. */
+/* Round the body, tumbling in any direction. The canopy overhead and the
+ * prints behind are left out: every shot that shows them keeps the body
+ * in frame (camera_test), and --object frames the figure, not the air. */
 const world_object_desc world_narrator_object = {
     .kind = &narrator_class,
     .build = build_narrator,
-    .bounds = {{-FIGURE_CANOPY_M, -FIGURE_CANOPY_M, -FIGURE_CANOPY_M}, {FIGURE_CANOPY_M, FIGURE_CANOPY_M, FIGURE_CANOPY_M}},
+    .bounds = {{-1.2f, -1.2f, -1.2f}, {1.2f, 1.2f, 1.2f}},
     .update = narrator_update,
 };
 /* The propeller disc at the nose, in the airframe's space. */
