@@ -67,13 +67,10 @@ static double look_luma(const uint8_t *p)
 /* Renders the stills of all shots, two at a time. */
 static void look_render(const look_shot *shots, int count)
 {
-    char lines[4096] = "";
-    for (int i = 0; i < count; i++) {
-        size_t used = strlen(lines);
-        snprintf(lines + used, sizeof lines - used, "--still %.3f --out %s/look_%d.png\n", shots[i].seconds,
-                 test_scratch_dir(), i);
-    }
-    test_run_dev_lines(&run, "--size " LOOK_SIZE, lines);
+    double seconds[LOOK_MAX_SHOTS];
+    for (int i = 0; i < count; i++)
+        seconds[i] = shots[i].seconds;
+    test_render_stills(&run, LOOK_SIZE, "look", seconds, count);
     if (run.status != 0)
         print_error("stills: status %d: %s\n", run.status, run.err);
     assert_int_equal(run.status, 0);
@@ -81,20 +78,14 @@ static void look_render(const look_shot *shots, int count)
 
 static test_image look_load(int i)
 {
-    char path[512];
-    snprintf(path, sizeof path, "%s/look_%d.png", test_scratch_dir(), i);
-    test_image image = test_load_png(path);
+    test_image image = test_load_png(test_still_path("look", i));
     assert_non_null(image.rgba);
     return image;
 }
 
 static void look_remove(int count)
 {
-    for (int i = 0; i < count; i++) {
-        char path[512];
-        snprintf(path, sizeof path, "%s/look_%d.png", test_scratch_dir(), i);
-        remove(path);
-    }
+    test_remove_stills("look", count);
 }
 
 static look_shot shots[LOOK_MAX_SHOTS];

@@ -104,14 +104,10 @@ static void shots_plan(void)
 static int shots_setup(void **state)
 {
     shots_plan();
-    static char lines[8192];
-    lines[0] = 0;
-    for (int i = 0; i < still_count; i++) {
-        size_t used = strlen(lines);
-        snprintf(lines + used, sizeof lines - used, "--still %.4f --out %s/shot_%d.png\n", stills[i].seconds,
-                 test_scratch_dir(), i);
-    }
-    test_run_dev_lines(&run, "--size " SHOTS_SIZE, lines);
+    double seconds[SHOTS_MAX_STILLS];
+    for (int i = 0; i < still_count; i++)
+        seconds[i] = stills[i].seconds;
+    test_render_stills(&run, SHOTS_SIZE, "shot", seconds, still_count);
     if (run.status != 0)
         print_error("stills: status %d: %s\n", run.status, run.err);
     return run.status != 0;
@@ -119,20 +115,14 @@ static int shots_setup(void **state)
 
 static int shots_teardown(void **state)
 {
-    for (int i = 0; i < still_count; i++) {
-        char path[512];
-        snprintf(path, sizeof path, "%s/shot_%d.png", test_scratch_dir(), i);
-        remove(path);
-    }
+    test_remove_stills("shot", still_count);
     rmdir(test_scratch_dir());
     return 0;
 }
 
 static test_image shots_load(int i)
 {
-    char path[512];
-    snprintf(path, sizeof path, "%s/shot_%d.png", test_scratch_dir(), i);
-    test_image image = test_load_png(path);
+    test_image image = test_load_png(test_still_path("shot", i));
     assert_non_null(image.rgba);
     return image;
 }

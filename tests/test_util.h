@@ -103,6 +103,37 @@ static inline void test_run_dev_lines(test_run *run, const char *common, const c
     remove(list_path);
 }
 
+/* Stills of the film at `count` times, `size` ("640x360"), rendered two
+ * at a time into the scratch directory as NAME_I.png; the run's status is
+ * in run->status. test_still_path names one, test_remove_stills removes
+ * them. */
+static inline const char *test_still_path(const char *name, int i)
+{
+    static char path[512];
+    snprintf(path, sizeof path, "%s/%s_%d.png", test_scratch_dir(), name, i);
+    return path;
+}
+
+static inline void test_render_stills(test_run *run, const char *size, const char *name, const double *seconds,
+                                      int count)
+{
+    static char lines[16384];
+    lines[0] = 0;
+    for (int i = 0; i < count; i++) {
+        size_t used = strlen(lines);
+        snprintf(lines + used, sizeof lines - used, "--still %.4f --out %s\n", seconds[i], test_still_path(name, i));
+    }
+    char common[64];
+    snprintf(common, sizeof common, "--size %s", size);
+    test_run_dev_lines(run, common, lines);
+}
+
+static inline void test_remove_stills(const char *name, int count)
+{
+    for (int i = 0; i < count; i++)
+        remove(test_still_path(name, i));
+}
+
 static inline int test_count_lines(const char *text)
 {
     int lines = 0;

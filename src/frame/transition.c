@@ -1,15 +1,12 @@
 #include "frame/transition.h"
 
 #include <math.h>
-#include <stdbool.h>
-#include <stdint.h>
 
-#include "gen/random.h"
 #include "render/render.h"
 #include "story/story.h"
 
 #define TRANSITION_KINDS (STORY_FADE_BLACK | STORY_FADE_WHITE | STORY_GLITCH)
-#define GLITCH_BANDS 16
+#define GLITCH_BANDS 10
 #define GLITCH_CHANGES_PER_S 24.0f      /* the bands jump this often */
 #define GLITCH_SHIFT_OF_WIDTH 0.3f
 
@@ -32,7 +29,9 @@ static int transition_near(float seconds, float *cut_seconds)
     return kind;
 }
 
-float transition_amount_at(float seconds, int *kind)
+/* How far into the overlay t is (0 none, 1 on the cut) and which kind
+ * (a STORY_FADE_* or STORY_GLITCH flag; 0 when none). */
+static float transition_amount_at(float seconds, int *kind)
 {
     float cut = 0;
     *kind = transition_near(seconds, &cut);
@@ -48,29 +47,31 @@ float transition_amount_at(float seconds, int *kind)
     return amount;
 }
 
-/* Torn lines of the picture: bands shifted sideways in the colours of a
- * broken signal, more of them the nearer the cut. The bands are drawn
- * from the project's generator seeded by the cut and the moment, counted
- * from the cut outwards, so they jump away from it and never on it, and
- * are the same at the same film time. */
+/* The fractional part: golden-ratio steps of it scatter the bands. */
+static float transition_fraction(float x)
+{
+    return x - floorf(x);
+}
+
+/* Torn lines of the picture: bands shifted sideways in the magenta and
+ * green of a broken signal, more of them the nearer the cut. They jump to
+ * new places GLITCH_CHANGES_PER_S times a second, counted from the cut
+ * outwards, so never on it, and are the same at the same film time. */
 static void transition_glitch(float seconds, float amount, gfx_viewport view)
 {
-    static const float colors[4][4] = {
-        {1, 0, 1, 0.85f}, {0.2f, 1, 0.4f, 0.85f}, {0, 0, 0, 0.9f}, {0.9f, 0.95f, 1, 0.8f}};
+    static const float colors[2][4] = {{1, 0, 1, 0.85f}, {0.2f, 1, 0.4f, 0.85f}};
     float cut = 0;
     transition_near(seconds, &cut);
     float since = seconds - cut;
-    rng_state rng;
-    rng_seed(&rng, (uint64_t)(int64_t)floorf(cut * GLITCH_CHANGES_PER_S) * 4096 +
-                       (uint64_t)floorf(fabsf(since) * GLITCH_CHANGES_PER_S) * 2 + (since < 0));
+    float slot = floorf(fabsf(since) * GLITCH_CHANGES_PER_S) * 2 + (since < 0) + cut;
     float w = (float)view.width, h = (float)view.height;
     for (int i = 0; i < GLITCH_BANDS; i++) {
-        bool shown = rng_float(&rng, 0, 1) < amount;
-        float y = rng_float(&rng, 0, h), height = rng_float(&rng, 0.01f, 0.08f) * h;
-        float shift = rng_float(&rng, -0.5f, 0.5f) * GLITCH_SHIFT_OF_WIDTH * w;
-        const float *color = colors[rng_next_u32(&rng) & 3];
-        if (shown)
-            render_screen_rect(view, shift, y, w, height, color);
+        float scatter = transition_fraction((float)i * 0.618034f + slot * 0.414214f);
+        if (transition_fraction(scatter * 7.3f) > amount)
+            continue;
+        float height = (0.006f + 0.045f * transition_fraction(scatter * 13.7f)) * h;
+        float shift = (transition_fraction(scatter * 3.1f) - 0.5f) * GLITCH_SHIFT_OF_WIDTH * w;
+        render_screen_rect(view, shift, scatter * h, w, height, colors[i & 1]);
     }
 }
 

@@ -18,10 +18,6 @@
 #define TRANSITION_GLITCH_HALF_S 0.36f
 #define TRANSITION_FADE_IN_FROM 0.5f     /* the veil over the new shot's first frame */
 
-/* How far into the overlay t is (0 none, 1 on the cut) and which kind
- * (a STORY_FADE_* or STORY_GLITCH flag; 0 when none). */
-float transition_amount_at(float seconds, int *kind);
-
 void transition_draw(float seconds, gfx_viewport view);
 
 #endif

@@ -62,13 +62,6 @@ static void figure_box(geometry *g, const figure_box_frame *box, const float col
         }
 }
 
-/* The lowest y any corner of the box reaches. */
-static float figure_box_lowest(const figure_box_frame *box)
-{
-    return box->centre.y - fabsf(box->axes[0].y) * box->half.x - fabsf(box->axes[1].y) * box->half.y -
-           fabsf(box->axes[2].y) * box->half.z;
-}
-
 static figure_box_frame figure_upright(vec3 centre, vec3 half)
 {
     return (figure_box_frame){centre, {vec3_make(1, 0, 0), vec3_make(0, 1, 0), vec3_make(0, 0, 1)}, half};
@@ -131,18 +124,7 @@ static void figure_limbs(const figure_skeleton *s, figure_box_frame boxes[8])
     }
 }
 
-float figure_lowest_y(const figure_pose *pose)
-{
-    figure_skeleton s = figure_skeleton_of(pose);
-    figure_box_frame limbs[8];
-    figure_limbs(&s, limbs);
-    float lowest = FIGURE_TORSO_TOP_M - 2 * FIGURE_TORSO_HALF.y;
-    for (int i = 0; i < 8; i++)
-        lowest = fminf(lowest, figure_box_lowest(&limbs[i]));
-    return lowest;
-}
-
-/* Cell i of the canopy, open (1) or packed (0) or between. */
+/* Cell i of the canopy, open or packed. */
 static figure_box_frame figure_canopy_cell(int i, float open)
 {
     const float da = 2 * FIGURE_CANOPY_HALF_ANGLE_RAD / FIGURE_CANOPY_CELLS;
@@ -153,22 +135,7 @@ static figure_box_frame figure_canopy_cell(int i, float open)
                              {vec3_make(cosf(a), -sinf(a), 0), vec3_make(sinf(a), cosf(a), 0), vec3_make(0, 0, 1)},
                              vec3_make(FIGURE_CANOPY_RADIUS_M * da * 0.5f, FIGURE_CANOPY_THICK_HALF_M,
                                        FIGURE_CANOPY_CHORD_HALF_M)};
-    figure_box_frame pack = figure_upright(FIGURE_PACK_CENTRE, FIGURE_PACK_HALF);
-    if (open <= 0)
-        return pack;
-    /* Opening: from the pack's place and size to the cell's. */
-    cell.centre = vec3_lerp(pack.centre, cell.centre, open);
-    cell.half = vec3_lerp(pack.half, cell.half, open);
-    return cell;
-}
-
-/* The canopy's corner a line runs to: the left (even lines) or right end
- * cell, its front or back edge. */
-static vec3 figure_canopy_corner(int line, float open)
-{
-    float front = line & 2 ? -1.0f : 1.0f;
-    figure_box_frame end = figure_canopy_cell(line & 1 ? 0 : FIGURE_CANOPY_CELLS - 1, open);
-    return vec3_add(end.centre, vec3_make(0, -end.half.y, front * end.half.z * 0.8f));
+    return open > 0 ? cell : figure_upright(FIGURE_PACK_CENTRE, FIGURE_PACK_HALF);
 }
 
 void figure_build_geometry(const figure_pose *pose, geometry *g)
@@ -196,10 +163,11 @@ void figure_build_geometry(const figure_pose *pose, geometry *g)
         box = figure_canopy_cell(i, pose->canopy);
         figure_box(g, &box, figure_canopy_colors[i & 1]);
     }
-    /* The lines run from the shoulders to the canopy's ends (packed: the
-     * pack's straps). */
+    /* The lines run from the shoulders to the underside of the canopy's
+     * ends (packed: the pack's straps). */
     for (int line = 0; line < FIGURE_CANOPY_LINES; line++) {
-        box = figure_segment(s.shoulder[line & 1], figure_canopy_corner(line, pose->canopy), FIGURE_LINE_HALF_M);
+        figure_box_frame end = figure_canopy_cell(line ? 0 : FIGURE_CANOPY_CELLS - 1, pose->canopy);
+        box = figure_segment(s.shoulder[line], vec3_sub(end.centre, vec3_make(0, end.half.y, 0)), FIGURE_LINE_HALF_M);
         figure_box(g, &box, figure_line);
     }
 }

@@ -11,7 +11,7 @@
      geometry mesh = geometry_make(vertices, count.vertex_count,
                                    indices, count.index_count);
      figure_build_geometry(&hanging, &mesh);
-     float lift = -figure_lowest_y(&hanging);     // pelvis above the soles
+     figure_skeleton bones = figure_skeleton_of(&hanging);   // joints, soles
 
    Every pose builds the same number of vertices and triangles, so one
    mesh can be rewritten in place each frame as the pose changes.
@@ -31,8 +31,9 @@
                              (a walking stride)
      arm_lift, leg_lift      forwards, both limbs alike (sitting: legs at
                              pi/2)
-     canopy                  0: packed on the back; 1: open FIGURE_CANOPY_M
-                             above the pelvis, its lines in the hands
+     canopy                  0: packed on the back; above 0: open
+                             FIGURE_CANOPY_M above the pelvis, its lines in
+                             the hands
 */
 #ifndef MM_FIGURE_H
 #define MM_FIGURE_H
@@ -41,7 +42,7 @@
 
 #define FIGURE_BODY_PARTS 12
 #define FIGURE_CANOPY_CELLS 7
-#define FIGURE_CANOPY_LINES 4
+#define FIGURE_CANOPY_LINES 2
 #define FIGURE_PARTS (FIGURE_BODY_PARTS + FIGURE_CANOPY_CELLS + FIGURE_CANOPY_LINES)
 #define FIGURE_VERTICES_PER_PART 24
 #define FIGURE_LEG_M 0.92f
@@ -61,7 +62,8 @@ typedef struct figure_pose {
 } figure_pose;
 
 /* The joints of a pose in the figure's space: where each limb starts and
- * where it ends (fingertips, soles); index 0 is the left side (+x). */
+ * where it ends (fingertips, soles: the middle of a boot's sole, where a
+ * foot stands on the snow); index 0 is the left side (+x). */
 typedef struct figure_skeleton {
     vec3 shoulder[2], hand[2];
     vec3 hip[2], sole[2];
@@ -69,8 +71,5 @@ typedef struct figure_skeleton {
 
 figure_skeleton figure_skeleton_of(const figure_pose *pose);
 void figure_build_geometry(const figure_pose *pose, geometry *g);
-/* The lowest point of the posed figure (a boot's corner, usually): how far
- * the pelvis must stand above the ground for the feet to touch it. */
-float figure_lowest_y(const figure_pose *pose);
 
 #endif

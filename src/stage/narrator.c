@@ -101,20 +101,8 @@ static vec3 narrator_curve_at(const narrator_run *run, float seconds, narrator_h
                              (seconds - t0) / span, span);
 }
 
-/* The yaw of the keys at t, from one key's to the next's. */
-static float narrator_keys_yaw_at(const narrator_run *run, float seconds)
-{
-    int k = run->key;
-    float yaw = story_narrator_keys[k].yaw_deg;
-    if (k < run->last) {
-        float t0 = narrator_key_seconds(k), u = (seconds - t0) / (narrator_key_seconds(k + 1) - t0);
-        yaw += (story_narrator_keys[k + 1].yaw_deg - yaw) * fminf(fmaxf(u, 0), 1);
-    }
-    return yaw * NARRATOR_DEG_TO_RAD;
-}
-
 /* Facing the way of a horizontal motion dx, dz once it is faster than
- * `brisk`; slowing to a stop, turning to the keys' yaw. */
+ * `brisk`; slowing to a stop, turning to the key's yaw. */
 static float narrator_facing(float keys_yaw, float dx, float dz, float brisk)
 {
     float moving = fminf(sqrtf(dx * dx + dz * dz) / brisk, 1);
@@ -181,10 +169,11 @@ stage_narrator stage_narrator_at(float seconds)
     /* They face the way they go over a window of time (its points far
      * apart, so float rounding cannot shake the heading), which also
      * turns them smoothly where the path's curvature changes at a key;
-     * slowing to a stop, they turn to the keys' yaw. */
+     * slowing to a stop, they turn to the key's yaw. */
     vec3 before = narrator_curve_at(&run, seconds - NARRATOR_TURN_WINDOW_S, NARRATOR_OVER_SEA);
     vec3 after = narrator_curve_at(&run, seconds + NARRATOR_TURN_WINDOW_S, NARRATOR_OVER_SEA);
-    float yaw = narrator_facing(narrator_keys_yaw_at(&run, seconds), after.x - before.x, after.z - before.z,
+    float yaw = narrator_facing(story_narrator_keys[run.key].yaw_deg * NARRATOR_DEG_TO_RAD, after.x - before.x,
+                                after.z - before.z,
                                 NARRATOR_FACE_MOVING_M_S * 2 * NARRATOR_TURN_WINDOW_S);
     float pitch = 0;
     float pelvis = FIGURE_LEG_M;
@@ -192,7 +181,7 @@ stage_narrator stage_narrator_at(float seconds)
     case STORY_POSE_STANDING:
     case STORY_POSE_WALKING:
     case STORY_POSE_STEPPING:
-        pelvis = -figure_lowest_y(&n.pose);  /* the lower foot on the ground */
+        pelvis = 0;     /* the lower sole on the ground, below */
         break;
     case STORY_POSE_LYING:
         pelvis = NARRATOR_LYING_PELVIS_M;
@@ -210,12 +199,14 @@ stage_narrator stage_narrator_at(float seconds)
         break;
     }
     float base = airborne ? path.y : stage_floor_height(path.x, path.z) + path.y;
-    if (!airborne && pelvis != FIGURE_LEG_M && pitch == 0) {
-        /* On their feet: the ground under the lower sole, not under the
-         * pelvis, on a slope. */
+    if (pelvis == 0) {
+        /* On their feet: the lower sole on the ground under it, not under
+         * the pelvis, on a slope (a boot's toe or heel sinks a little into
+         * the snow). */
         figure_skeleton bones = figure_skeleton_of(&n.pose);
         vec3 sole = bones.sole[bones.sole[1].y < bones.sole[0].y];
         float c = cosf(yaw), s = sinf(yaw);
+        pelvis = -sole.y;
         base = stage_floor_height(path.x + sole.x * c + sole.z * s, path.z - sole.x * s + sole.z * c) + path.y;
     }
     n.placement = mat4_placement(vec3_make(path.x, base + pelvis, path.z), yaw, pitch, 1);

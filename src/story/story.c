@@ -122,8 +122,6 @@ const story_narrator_key story_narrator_keys[] = {
     {13, 0, STORY_POSE_FALLING, {86, 0, -20}, 0},
     /* wilderness: standing in the snow by the clearing */
     {13, STORY_CUT, STORY_POSE_STANDING, {72, 0, 10}, 140},
-    {16, 0, STORY_POSE_STANDING, {72, 0, 10}, 140},
-    {17, 0, STORY_POSE_STANDING, {72, 0, 10}, 120},
     /* journey: round the pond, slipping on the ice, on through the snow */
     {19, STORY_CUT, STORY_POSE_WALKING, {19, 0, 4}, 60},
     {22.5f, 0, STORY_POSE_SLIPPING, {37.3f, 0, 14.6f}, 150},

@@ -105,8 +105,8 @@ extern const int story_camera_key_count;
  * the keys' places on a smooth curve, which starts anew at a key marked
  * STORY_CUT. Places are map x, z and a height of the pelvis above the
  * standing figure's (0: on their feet on the snow or the ice), yaw the way
- * they face (degrees about y, 0 towards +z) where they stand still; moving,
- * they face the way they go. */
+ * they face from the key on (degrees about y, 0 towards +z) where they
+ * stand still; moving, they face the way they go. */
 typedef enum story_pose {
     STORY_POSE_HIDDEN,      /* not in the picture (still in the plane) */
     STORY_POSE_JUMPING,     /* out of the plane's door: the path is stage/flight.h's */
