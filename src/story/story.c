@@ -97,8 +97,8 @@ const story_camera_key story_camera_keys[] = {
      * and a cut to them lying on it */
     {53, STORY_CUT, {84, 36, 6}, {84, 0, -2.5f}},
     {54, 0, {84, 30, 4.5f}, {84, 0, -2.5f}},
-    {54, STORY_CUT | STORY_FADE_WHITE, {84, 7, 4}, {84, 0, -6}},
-    {56, 0, {84, 5, 2}, {84, 0, -6}},
+    {54, STORY_CUT | STORY_FADE_WHITE, {84, 2.2f, 4}, {84, 0.5f, -10}},
+    {56, 0, {84, 2.0f, 3.5f}, {84, 0.8f, -12}},
     /* crash and credits are screens: the camera only waits */
     {56, STORY_CUT | STORY_GLITCH, {84, 12, 30}, {84, 1, -4}},
     {60, 0, {84, 12, 30}, {84, 1, -4}},
@@ -141,8 +141,8 @@ const story_narrator_key story_narrator_keys[] = {
     {47, STORY_CUT, STORY_POSE_TUMBLING, {84, 40, 10}, 0},
     /* segfault: onto the 2, head first towards its top (-z) */
     {53, STORY_CUT, STORY_POSE_FALLING, {84, 28, 1}, 180},
-    {54, 0, STORY_POSE_LYING, {84, 0.35f, -3}, 180},
-    {56, STORY_CUT, STORY_POSE_HIDDEN, {84, 0, -3}, 180},
+    {54, 0, STORY_POSE_LYING, {84, 0.35f, -2}, 180},
+    {56, STORY_CUT, STORY_POSE_HIDDEN, {84, 0, -2}, 180},
 };
 
 const int story_narrator_key_count = sizeof story_narrator_keys / sizeof story_narrator_keys[0];
