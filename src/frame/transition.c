@@ -29,24 +29,6 @@ static int transition_near(float seconds, float *cut_seconds)
     return kind;
 }
 
-/* How far into the overlay t is (0 none, 1 on the cut) and which kind
- * (a STORY_FADE_* or STORY_GLITCH flag; 0 when none). */
-static float transition_amount_at(float seconds, int *kind)
-{
-    float cut = 0;
-    *kind = transition_near(seconds, &cut);
-    if (!*kind)
-        return 0;
-    float reach = *kind & STORY_GLITCH ? TRANSITION_GLITCH_HALF_S : TRANSITION_FADE_HALF_S;
-    float amount = 1 - fabsf(seconds - cut) / reach;
-    amount = amount * amount * (3 - 2 * amount);
-    /* A fade is whole on the cut and the new shot comes out of it already
-     * half clear: the picture still jumps on the cut's frame. */
-    if (!(*kind & STORY_GLITCH) && seconds >= cut)
-        amount *= TRANSITION_FADE_IN_FROM;
-    return amount;
-}
-
 /* The fractional part: golden-ratio steps of it scatter the bands. */
 static float transition_fraction(float x)
 {
@@ -57,12 +39,9 @@ static float transition_fraction(float x)
  * green of a broken signal, more of them the nearer the cut. They jump to
  * new places GLITCH_CHANGES_PER_S times a second, counted from the cut
  * outwards, so never on it, and are the same at the same film time. */
-static void transition_glitch(float seconds, float amount, gfx_viewport view)
+static void transition_glitch(float since, float cut, float amount, gfx_viewport view)
 {
     static const float colors[2][4] = {{1, 0, 1, 0.85f}, {0.2f, 1, 0.4f, 0.85f}};
-    float cut = 0;
-    transition_near(seconds, &cut);
-    float since = seconds - cut;
     float slot = floorf(fabsf(since) * GLITCH_CHANGES_PER_S) * 2 + (since < 0) + cut;
     float w = (float)view.width, h = (float)view.height;
     for (int i = 0; i < GLITCH_BANDS; i++) {
@@ -77,14 +56,21 @@ static void transition_glitch(float seconds, float amount, gfx_viewport view)
 
 void transition_draw(float seconds, gfx_viewport view)
 {
-    int kind;
-    float amount = transition_amount_at(seconds, &kind);
-    if (amount <= 0)
+    float cut = 0;
+    int kind = transition_near(seconds, &cut);
+    if (!kind)
         return;
+    float reach = kind & STORY_GLITCH ? TRANSITION_GLITCH_HALF_S : TRANSITION_FADE_HALF_S;
+    float amount = 1 - fabsf(seconds - cut) / reach;
+    amount = amount * amount * (3 - 2 * amount);
     if (kind & STORY_GLITCH) {
-        transition_glitch(seconds, amount, view);
+        transition_glitch(seconds - cut, cut, amount, view);
         return;
     }
+    /* A fade is whole on the cut and the new shot comes out of it already
+     * half clear: the picture still jumps on the cut's frame. */
+    if (seconds >= cut)
+        amount *= TRANSITION_FADE_IN_FROM;
     float shade = kind & STORY_FADE_WHITE ? 1.0f : 0.0f;
     const float veil[4] = {shade, shade, shade, amount};
     render_screen_rect(view, 0, 0, (float)view.width, (float)view.height, veil);

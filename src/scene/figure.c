@@ -5,7 +5,6 @@
 
 /* Proportions (metres, half extents of the boxes). */
 #define FIGURE_TORSO_TOP_M 0.6f
-#define FIGURE_TORSO_HALF vec3_make(0.19f, 0.3f, 0.11f)
 #define FIGURE_HEAD_HALF 0.11f
 #define FIGURE_NECK_M 0.06f
 #define FIGURE_CAP_HALF_M 0.05f
@@ -138,36 +137,43 @@ static figure_box_frame figure_canopy_cell(int i, float open)
     return open > 0 ? cell : figure_upright(FIGURE_PACK_CENTRE, FIGURE_PACK_HALF);
 }
 
+/* The parts that never turn: torso, head, cap and the collar that joins
+ * head and torso (centre y and half extents, metres). */
+static const struct {
+    float y, half[3];
+    const float *color;
+} figure_trunk[] = {
+    {FIGURE_TORSO_TOP_M - 0.3f, {0.19f, 0.3f, 0.11f}, figure_jacket},
+    {FIGURE_TORSO_TOP_M + FIGURE_NECK_M + FIGURE_HEAD_HALF, {FIGURE_HEAD_HALF, FIGURE_HEAD_HALF, FIGURE_HEAD_HALF},
+     figure_skin},
+    {FIGURE_HEIGHT_M - FIGURE_LEG_M - FIGURE_CAP_HALF_M,
+     {FIGURE_HEAD_HALF * 1.05f, FIGURE_CAP_HALF_M, FIGURE_HEAD_HALF * 1.05f}, figure_black},
+    {FIGURE_TORSO_TOP_M + FIGURE_NECK_M * 0.5f, {0.07f, FIGURE_NECK_M * 0.5f, 0.07f}, figure_jacket},
+};
+
 void figure_build_geometry(const figure_pose *pose, geometry *g)
 {
-    vec3 torso = FIGURE_TORSO_HALF;
-    figure_box_frame box = figure_upright(vec3_make(0, FIGURE_TORSO_TOP_M - torso.y, 0), torso);
-    figure_box(g, &box, figure_jacket);
-    float head_y = FIGURE_TORSO_TOP_M + FIGURE_NECK_M + FIGURE_HEAD_HALF;
-    box = figure_upright(vec3_make(0, head_y, 0), vec3_make(FIGURE_HEAD_HALF, FIGURE_HEAD_HALF, FIGURE_HEAD_HALF));
-    figure_box(g, &box, figure_skin);
-    float cap = FIGURE_HEIGHT_M - FIGURE_LEG_M - FIGURE_CAP_HALF_M;
-    box = figure_upright(vec3_make(0, cap, 0),
-                         vec3_make(FIGURE_HEAD_HALF * 1.05f, FIGURE_CAP_HALF_M, FIGURE_HEAD_HALF * 1.05f));
-    figure_box(g, &box, figure_black);
-    /* A collar joins head and torso. */
-    box = figure_upright(vec3_make(0, FIGURE_TORSO_TOP_M + FIGURE_NECK_M * 0.5f, 0),
-                         vec3_make(0.07f, FIGURE_NECK_M * 0.5f, 0.07f));
-    figure_box(g, &box, figure_jacket);
+    figure_box_frame box;
+    for (int i = 0; i < 4; i++) {
+        const float *half = figure_trunk[i].half;
+        box = figure_upright(vec3_make(0, figure_trunk[i].y, 0), vec3_make(half[0], half[1], half[2]));
+        figure_box(g, &box, figure_trunk[i].color);
+    }
     figure_skeleton s = figure_skeleton_of(pose);
     figure_box_frame limbs[8];
     figure_limbs(&s, limbs);
     for (int i = 0; i < 8; i++)
         figure_box(g, &limbs[i], i & 1 ? figure_black : i < 4 ? figure_jacket : figure_trousers);
+    /* The lines run from the shoulders to the underside of the canopy's
+     * end cells (packed: the pack's straps); the right end is cell 0. */
+    vec3 ends[FIGURE_CANOPY_LINES];
     for (int i = 0; i < FIGURE_CANOPY_CELLS; i++) {
         box = figure_canopy_cell(i, pose->canopy);
         figure_box(g, &box, figure_canopy_colors[i & 1]);
+        ends[i == 0] = vec3_sub(box.centre, vec3_make(0, box.half.y, 0));
     }
-    /* The lines run from the shoulders to the underside of the canopy's
-     * ends (packed: the pack's straps). */
     for (int line = 0; line < FIGURE_CANOPY_LINES; line++) {
-        figure_box_frame end = figure_canopy_cell(line ? 0 : FIGURE_CANOPY_CELLS - 1, pose->canopy);
-        box = figure_segment(s.shoulder[line], vec3_sub(end.centre, vec3_make(0, end.half.y, 0)), FIGURE_LINE_HALF_M);
+        box = figure_segment(s.shoulder[line], ends[line], FIGURE_LINE_HALF_M);
         figure_box(g, &box, figure_line);
     }
 }

@@ -159,9 +159,10 @@ stage_narrator stage_narrator_at(float seconds)
     story_pose pose = story_narrator_keys[run.key].pose;
     stage_narrator n = {.shown = pose != STORY_POSE_HIDDEN, .walking = pose == STORY_POSE_WALKING,
                         .pose = narrator_figure(pose, seconds)};
+    /* Out of the plane's door (no camera rides along: the prologue's
+     * shots fly with the plane). */
     if (pose == STORY_POSE_JUMPING && stage_narrator_pose_at(seconds, &n.placement)) {
-        vec3 at = vec3_make(n.placement.m[12], n.placement.m[13], n.placement.m[14]);
-        n.carrier = mat4_placement(at, stage_plane_yaw_at(seconds), 0, 1);
+        n.carrier = n.placement;
         return n;
     }
     bool airborne = narrator_airborne(story_narrator_keys[run.first].pose);

@@ -98,26 +98,27 @@ static int footprint_count;
 static void build_footprints(geometry *g)
 {
     const float pressed[4] = {0.5f, 0.56f, 0.7f, 1};
+    static const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
     footprint_count = 0;
-    int side = 0;
+    float side = FOOTPRINT_SIDE_M;
     for (float t = 0; t < story_end_seconds && footprint_count < FOOTPRINT_MAX; t += FOOTPRINT_STEP_S) {
         stage_narrator n = stage_narrator_at(t);
         if (!n.shown || !n.walking)
             continue;
-        side = !side;
-        const float *m = n.placement.m;
-        vec3 ahead = vec3_make(m[8], 0, m[10]), left = vec3_make(m[0], 0, m[2]);
-        vec3 at = vec3_add(vec3_make(m[12], 0, m[14]), vec3_scale(left, side ? FOOTPRINT_SIDE_M : -FOOTPRINT_SIDE_M));
-        at.y = stage_floor_height(at.x, at.z) + FOOTPRINT_LIFT_M;
-        vec3 u = vec3_scale(left, FOOTPRINT_HALF.x), v = vec3_scale(ahead, FOOTPRINT_HALF.z);
-        const vec3 up = vec3_make(0, 1, 0);
-        uint32_t first = geometry_vertex(g, vec3_sub(vec3_sub(at, u), v), up, pressed);
-        geometry_vertex(g, vec3_sub(vec3_add(at, u), v), up, pressed);
-        geometry_vertex(g, vec3_add(vec3_add(at, u), v), up, pressed);
-        geometry_vertex(g, vec3_add(vec3_sub(at, u), v), up, pressed);
+        /* Left, right, left: beside the path, turned the way they walk,
+         * pressed into the snow there. */
+        side = -side;
+        mat4 print = n.placement;
+        vec3 at = mat4_transform_point(&print, vec3_make(side, 0, 0));
+        print.m[12] = at.x, print.m[13] = stage_floor_height(at.x, at.z) + FOOTPRINT_LIFT_M, print.m[14] = at.z;
+        int first = g->vertex_count;
+        for (int k = 0; k < 4; k++)
+            geometry_vertex(g, vec3_make(corners[k][0] * FOOTPRINT_HALF.x, 0, corners[k][1] * FOOTPRINT_HALF.z),
+                            vec3_make(0, 1, 0), pressed);
+        geometry_transform(g, first, &print);
         /* Counter-clockwise seen from above either way round: both faces. */
-        geometry_triangle(g, first, first + 1, first + 2);
-        geometry_triangle(g, first, first + 2, first + 3);
+        geometry_triangle(g, (uint32_t)first, (uint32_t)first + 1, (uint32_t)first + 2);
+        geometry_triangle(g, (uint32_t)first, (uint32_t)first + 2, (uint32_t)first + 3);
         footprint_seconds[footprint_count++] = t;
     }
 }
