@@ -82,86 +82,62 @@ static void narrator_step(model *m, float dt, void *context)
 }
 
 /* Footprints: a print in the snow at every step the narrator takes on
- * foot, laid down as they walk; in the mesh after the figure, in map
- * space, in the order they are made. */
+ * foot, beside the path, left and right, laid down as they walk: dark
+ * points on the snow, in the order they are made. */
 #define FOOTPRINT_MAX 160
 #define FOOTPRINT_STEP_S 0.5556f        /* a step: half a stride (stage/narrator.c) */
-#define FOOTPRINT_HALF vec3_make(0.07f, 0, 0.16f)
+#define FOOTPRINT_SIZE_M 0.26f
 #define FOOTPRINT_SIDE_M 0.11f          /* either side of the path */
 #define FOOTPRINT_LIFT_M 0.03f          /* above the snow, so it shows */
-#define FIGURE_VERTICES (FIGURE_PARTS * FIGURE_VERTICES_PER_PART)
-#define FIGURE_INDICES (FIGURE_PARTS * 36)
 
-static float footprint_seconds[FOOTPRINT_MAX];
+static float footprints[FOOTPRINT_MAX][4], footprint_seconds[FOOTPRINT_MAX];
 static int footprint_count;
 
-static void build_footprints(geometry *g)
+/* Built standing (every frame reposes it, narrator_update); the prints
+ * are placed once, here. */
+static void build_narrator(geometry *g)
 {
-    const float pressed[4] = {0.5f, 0.56f, 0.7f, 1};
-    static const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    figure_build_geometry(&(figure_pose){0}, g);
     footprint_count = 0;
     float side = FOOTPRINT_SIDE_M;
     for (float t = 0; t < story_end_seconds && footprint_count < FOOTPRINT_MAX; t += FOOTPRINT_STEP_S) {
         stage_narrator n = stage_narrator_at(t);
         if (!n.shown || !n.walking)
             continue;
-        /* Left, right, left: beside the path, turned the way they walk,
-         * pressed into the snow there. */
         side = -side;
-        mat4 print = n.placement;
-        vec3 at = mat4_transform_point(&print, vec3_make(side, 0, 0));
-        print.m[12] = at.x, print.m[13] = stage_floor_height(at.x, at.z) + FOOTPRINT_LIFT_M, print.m[14] = at.z;
-        int first = g->vertex_count;
-        for (int k = 0; k < 4; k++)
-            geometry_vertex(g, vec3_make(corners[k][0] * FOOTPRINT_HALF.x, 0, corners[k][1] * FOOTPRINT_HALF.z),
-                            vec3_make(0, 1, 0), pressed);
-        geometry_transform(g, first, &print);
-        /* Counter-clockwise seen from above either way round: both faces. */
-        geometry_triangle(g, (uint32_t)first, (uint32_t)first + 1, (uint32_t)first + 2);
-        geometry_triangle(g, (uint32_t)first, (uint32_t)first + 2, (uint32_t)first + 3);
+        vec3 at = mat4_transform_point(&n.placement, vec3_make(side, 0, 0));
+        float *print = footprints[footprint_count];
+        print[0] = at.x, print[1] = stage_floor_height(at.x, at.z) + FOOTPRINT_LIFT_M, print[2] = at.z;
+        print[3] = FOOTPRINT_SIZE_M;
         footprint_seconds[footprint_count++] = t;
     }
 }
 
-/* Built standing, the prints after it; every frame reposes the figure
- * (narrator_update). */
-static void build_narrator(geometry *g)
-{
-    figure_build_geometry(&(figure_pose){0}, g);
-    build_footprints(g);
-}
-
 /* The figure in the step's pose: only its vertices change, the triangles
- * are the same for every pose, and the prints stay. */
+ * are the same for every pose. */
 static void narrator_update(const film_world *world, const film_gpu *gpu)
 {
     const film_dynamic_mesh *body = &gpu->dynamic[FILM_OBJECT_NARRATOR];
     stage_narrator narrator = stage_narrator_at(world_step_seconds(world));
-    geometry g = geometry_make(body->vertices, FIGURE_VERTICES, 0, 0);
+    geometry g = geometry_make(body->vertices, body->vertex_count, 0, 0);
     figure_build_geometry(&narrator.pose, &g);
     gfx_mesh_update_vertices(&gpu->meshes[FILM_OBJECT_NARRATOR], body->vertices, body->vertex_count);
 }
 
 static void narrator_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
-    const gfx_mesh *mesh = &frame->gpu->meshes[FILM_OBJECT_NARRATOR];
-    /* The prints made so far (they are in the order they were made). */
+    /* The prints made so far. */
     int made = 0;
     while (made < footprint_count && footprint_seconds[made] <= view->time_seconds)
         made++;
-    if (made && render_current_pass() == RENDER_PASS_COLOR) {
-        const render_material snow = {.tint = {1, 1, 1, 1}, .double_sided = true, .no_shadow = true};
-        const int first = FIGURE_INDICES, count = made * 6;
-        const mat4 map = mat4_identity();
-        render_mesh_runs(mesh, &first, &count, 1, &map, &snow);
-    }
+    const float pressed[4] = {0.36f, 0.4f, 0.52f, 0.8f};
+    render_points(footprints, sizeof footprints[0], made, pressed);
     stage_narrator narrator = stage_narrator_at(view->time_seconds);
     if (!narrator.shown)
         return;
     /* The canopy's cells are thin: seen edge-on from inside, both faces. */
     const render_material cloth = {.tint = {1, 1, 1, 1}, .double_sided = true};
-    const int first = 0, count = FIGURE_INDICES;
-    render_mesh_runs(mesh, &first, &count, 1, &narrator.placement, &cloth);
+    render_mesh(&frame->gpu->meshes[FILM_OBJECT_NARRATOR], &narrator.placement, &cloth);
 }
 
 static const model_class narrator_class = {"narrator", narrator_reset, narrator_step, narrator_draw, 0};
