@@ -3,8 +3,8 @@
  * STORY_FADE_WHITE or STORY_GLITCH get an overlay centred on the cut
  * (which the table puts on a bar of the music): a fade that reaches full
  * black or white on the cut, after which the new shot starts half veiled
- * and clears (so the picture still changes on the cut's own frame), or
- * bands of a broken picture that are densest on it. A pure function of
+ * and clears (so the picture still changes on the cut's own frame), or a
+ * flicker of a broken signal's colours, strongest on it. A pure function of
  * film time, drawn over everything.
  *
  *     transition_draw(t_seconds, viewport);   // last, over the frame

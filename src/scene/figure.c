@@ -123,20 +123,6 @@ static void figure_limbs(const figure_skeleton *s, figure_box_frame boxes[8])
     }
 }
 
-/* Cell i of the canopy, open or packed. */
-static figure_box_frame figure_canopy_cell(int i, float open)
-{
-    const float da = 2 * FIGURE_CANOPY_HALF_ANGLE_RAD / FIGURE_CANOPY_CELLS;
-    float a = -FIGURE_CANOPY_HALF_ANGLE_RAD + ((float)i + 0.5f) * da;
-    vec3 centre = vec3_make(FIGURE_CANOPY_RADIUS_M * sinf(a),
-                            FIGURE_CANOPY_M - FIGURE_CANOPY_RADIUS_M * (1 - cosf(a)), 0);
-    figure_box_frame cell = {centre,
-                             {vec3_make(cosf(a), -sinf(a), 0), vec3_make(sinf(a), cosf(a), 0), vec3_make(0, 0, 1)},
-                             vec3_make(FIGURE_CANOPY_RADIUS_M * da * 0.5f, FIGURE_CANOPY_THICK_HALF_M,
-                                       FIGURE_CANOPY_CHORD_HALF_M)};
-    return open > 0 ? cell : figure_upright(FIGURE_PACK_CENTRE, FIGURE_PACK_HALF);
-}
-
 /* The parts that never turn: torso, head, cap and the collar that joins
  * head and torso (centre y and half extents, metres). */
 static const struct {
@@ -167,10 +153,24 @@ void figure_build_geometry(const figure_pose *pose, geometry *g)
     /* The lines run from the shoulders to the underside of the canopy's
      * end cells (packed: the pack's straps); the right end is cell 0. */
     vec3 ends[FIGURE_CANOPY_LINES];
+    /* Open, the cells follow an arc across the figure's left and right,
+     * each turned to its own angle on it: the angles step by a constant
+     * rotation (c, s), so no trigonometry runs. Packed, every cell is the
+     * pack. */
+    const float da = 2 * FIGURE_CANOPY_HALF_ANGLE_RAD / FIGURE_CANOPY_CELLS;
+    float c = cosf(-FIGURE_CANOPY_HALF_ANGLE_RAD + 0.5f * da), sn = sinf(-FIGURE_CANOPY_HALF_ANGLE_RAD + 0.5f * da);
     for (int i = 0; i < FIGURE_CANOPY_CELLS; i++) {
-        box = figure_canopy_cell(i, pose->canopy);
+        box = (figure_box_frame){vec3_make(FIGURE_CANOPY_RADIUS_M * sn, FIGURE_CANOPY_M - FIGURE_CANOPY_RADIUS_M * (1 - c), 0),
+                                 {vec3_make(c, -sn, 0), vec3_make(sn, c, 0), vec3_make(0, 0, 1)},
+                                 vec3_make(FIGURE_CANOPY_RADIUS_M * da * 0.5f, FIGURE_CANOPY_THICK_HALF_M,
+                                           FIGURE_CANOPY_CHORD_HALF_M)};
+        if (pose->canopy <= 0)
+            box = figure_upright(FIGURE_PACK_CENTRE, FIGURE_PACK_HALF);
         figure_box(g, &box, figure_canopy_colors[i & 1]);
         ends[i == 0] = vec3_sub(box.centre, vec3_make(0, box.half.y, 0));
+        float turned = c * cosf(da) - sn * sinf(da);
+        sn = sn * cosf(da) + c * sinf(da);
+        c = turned;
     }
     for (int line = 0; line < FIGURE_CANOPY_LINES; line++) {
         box = figure_segment(s.shoulder[line], ends[line], FIGURE_LINE_HALF_M);
