@@ -95,6 +95,7 @@ TOOL_DIRS  := $(patsubst %/main.c,%,$(wildcard tools/*/main.c))
 TOOLS      := $(patsubst tools/%,$(BUILD)/tools/%,$(TOOL_DIRS))
 TOOL_TESTS := $(wildcard tools/*/*_test.c)
 BENCH_SRC  := $(wildcard bench/*.c)
+BENCH_BINS := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 
 SHADERS   := $(sort $(wildcard src/gfx/shaders/*.glsl))
 GRADIENTS := $(sort $(wildcard assets/gradients/*.ggr))
@@ -274,11 +275,10 @@ $(BUILD)/tests/tools/%: tools/%.c $(BUILD)/dev/libmm.a $(TOOL_COMMON)
 $(BUILD)/tests/tests/quit_test $(BUILD)/bench/bench_quit: DEV_LIBS += -lX11
 $(BUILD)/tests/tests/quit_test: tests/release_driver.h
 
-test: all $(BUILD)/missing-mesh-reldev $(TEST_BINS) $(TOOLS)
+test: all $(BUILD)/missing-mesh-reldev $(TEST_BINS) $(TOOLS) $(BENCH_BINS)
 	@sh tests/run.sh $(TEST_BINS)
 
 # ---------------------------------------------------------------- benchmarks
-BENCH_BINS := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
 $(BUILD)/bench/%: bench/%.c $(BUILD)/dev/libmm.a
 	@mkdir -p $(dir $@)
 	$(CC) $(DEV_CFLAGS) -o $@ $< $(BUILD)/dev/libmm.a $(DEV_LIBS)
