@@ -6,25 +6,38 @@
 
 #include "shaders.h"
 
+/* Validates one shader as the header's dialect, with `define` (a line, or
+ * "") before its source as the renderer puts it. */
+static void validate(int index, const char *header, const char *define, const char *label)
+{
+    const char *name = shader_all_names[index];
+    const char *stage = strstr(name, ".vs.") ? "vert" : strstr(name, ".fs.") ? "frag" : 0;
+    assert_non_null(stage);
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s.%s", test_scratch_dir(), name, stage);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "%s%s%s", header, define, shader_all_sources[index]);
+    fclose(f);
+    static test_run run;
+    test_run_command(&run, "glslangValidator %s", path);
+    if (run.status != 0)
+        print_error("%s as %s %s:\n%s%s\n", name, label, define, run.out, run.err);
+    assert_int_equal(run.status, 0);
+    remove(path);
+}
+
+/* Every shader as it is, and once with each name it tests by #ifdef
+ * defined (the renderer's program variants). */
 static void validate_all(const char *header, const char *label)
 {
     for (int i = 0; i < shader_all_count; i++) {
-        const char *name = shader_all_names[i];
-        const char *stage = strstr(name, ".vs.") ? "vert" : strstr(name, ".fs.") ? "frag" : 0;
-        assert_non_null(stage);
-        char path[512];
-        snprintf(path, sizeof path, "%s/%s.%s", test_scratch_dir(), name, stage);
-        FILE *f = fopen(path, "w");
-        assert_non_null(f);
-        fputs(header, f);
-        fputs(shader_all_sources[i], f);
-        fclose(f);
-        static test_run run;
-        test_run_command(&run, "glslangValidator %s", path);
-        if (run.status != 0)
-            print_error("%s as %s:\n%s%s\n", name, label, run.out, run.err);
-        assert_int_equal(run.status, 0);
-        remove(path);
+        validate(i, header, "", label);
+        for (const char *at = shader_all_sources[i]; (at = strstr(at, "#ifdef ")) != 0; at++) {
+            char define[80];
+            snprintf(define, sizeof define, "#define %.*s\n", (int)strcspn(at + 7, "\n"), at + 7);
+            validate(i, header, define, label);
+        }
     }
 }
 

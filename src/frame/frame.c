@@ -200,7 +200,8 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
         .horizon = horizon,
         .fog_density = FOG_DENSITY_PER_M * (1 + BLIZZARD_FOG_FACTOR * world->blizzard),
         .grade = vec3_make(beat->grade[0], beat->grade[1], beat->grade[2]),
-        .sky = true,
+        /* Black space has no sky, and no sun in it. */
+        .sky = beat->setting != STORY_VOID && beat->setting != STORY_LANDING,
         .viewport = gfx_letterbox(width, height),
     };
     float start = story_beat_start_seconds(world->beat), end = story_beat_end_seconds(world->beat);

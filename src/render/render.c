@@ -14,9 +14,21 @@
 
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
-        detail, detail_per_m, detail_amount, detail_offset, detail_terrain, surface, surface_amount,
-        shadow_map, shadow_texel, grade, sun_color;
+        detail, detail_per_m, detail_amount, detail_offset, surface, shadow_map, shadow_texel, grade, sun_color;
 } render_lit_uniforms;
+
+/* The lit shader's three programs (lit.fs.glsl): a software rasteriser
+ * runs both sides of a branch, so each surface gets the program that has
+ * only what it needs. */
+typedef enum render_lit_kind {
+    RENDER_LIT_PLAIN,           /* vertex colour only: grass, bushes, the plane */
+    RENDER_LIT_TEXTURED,        /* the 3-D detail and the 2-D surface texture */
+    RENDER_LIT_TERRAIN,         /* rock and snow at two scales, glints */
+    RENDER_LIT_KINDS
+} render_lit_kind;
+
+static const char *const render_lit_defines[RENDER_LIT_KINDS] = {"", "#define LIT_TEXTURED\n",
+                                                                 "#define LIT_TERRAIN\n"};
 
 typedef struct render_sky_uniforms {
     GLint ray_forward, ray_right, ray_up, sun_direction, zenith, horizon, grade, sun_color;
@@ -43,9 +55,9 @@ typedef struct render_overlay_uniforms {
 } render_overlay_uniforms;
 
 static struct {
-    GLuint lit_program, depth_program, sky_program, points_program, glyph_program, overlay_program;
+    GLuint lit_programs[RENDER_LIT_KINDS], lit_program /* the one in use */, depth_program, sky_program, points_program, glyph_program, overlay_program;
     GLuint glyph_vertex_array, glyph_buffer;
-    render_lit_uniforms lit;
+    render_lit_uniforms lits[RENDER_LIT_KINDS];
     render_sky_uniforms sky;
     render_points_uniforms points;
     render_glyph_uniforms glyph;
@@ -65,8 +77,8 @@ static struct {
  * (NUL-separated): one loop looks them all up, once, at precalc. */
 #define RENDER_LIT_NAMES                                                                                          \
     "u_view_projection\0u_model\0u_shadow_matrix\0u_sun_direction\0u_camera\0u_horizon\0u_tint\0"              \
-    "u_fog_density\0u_unlit\0u_detail\0u_detail_per_m\0u_detail_amount\0u_detail_offset\0u_detail_terrain\0"    \
-    "u_surface\0u_surface_amount\0u_shadow_map\0u_shadow_texel\0u_grade\0u_sun_color"
+    "u_fog_density\0u_unlit\0u_detail\0u_detail_per_m\0u_detail_amount\0u_detail_offset\0u_surface\0"          \
+    "u_shadow_map\0u_shadow_texel\0u_grade\0u_sun_color"
 #define RENDER_SKY_NAMES "u_ray_forward\0u_ray_right\0u_ray_up\0u_sun_direction\0u_zenith\0u_horizon\0u_grade\0u_sun_color"
 #define RENDER_POINTS_NAMES \
     "u_view_projection\0u_camera\0u_horizon\0u_fog_density\0u_color\0u_pixels_per_metre_at_1m"
@@ -83,23 +95,40 @@ static void render_locate(GLuint program, const char *names, GLint *locations, s
 
 static void render_locations(void)
 {
-    RENDER_LOCATE(render.lit_program, RENDER_LIT_NAMES, render.lit);
+    for (int kind = 0; kind < RENDER_LIT_KINDS; kind++)
+        RENDER_LOCATE(render.lit_programs[kind], RENDER_LIT_NAMES, render.lits[kind]);
     RENDER_LOCATE(render.sky_program, RENDER_SKY_NAMES, render.sky);
     RENDER_LOCATE(render.points_program, RENDER_POINTS_NAMES, render.points);
     RENDER_LOCATE(render.glyph_program, RENDER_GLYPH_NAMES, render.glyph);
     RENDER_LOCATE(render.overlay_program, RENDER_OVERLAY_NAMES, render.overlay);
 }
 
+/* The lit program of one kind: its define, then the shared source (gfx
+ * puts the #version line before both). */
+#define RENDER_LIT_SOURCE_BYTES 8192
+static GLuint render_lit_program(int kind)
+{
+    static char source[RENDER_LIT_SOURCE_BYTES];
+    size_t define = strlen(render_lit_defines[kind]), body = strlen(shader_lit_fs);
+    if (define + body >= sizeof source)
+        return 0;
+    memcpy(source, render_lit_defines[kind], define);
+    memcpy(source + define, shader_lit_fs, body + 1);
+    return gfx_program(shader_lit_vs, source);
+}
+
 bool render_init(void)
 {
     memset(&render, 0, sizeof render);
-    render.lit_program = gfx_program(shader_lit_vs, shader_lit_fs);
+    bool lit = true;
+    for (int kind = 0; kind < RENDER_LIT_KINDS; kind++)
+        lit = (render.lit_programs[kind] = render_lit_program(kind)) && lit;
     render.depth_program = gfx_program(shader_depth_vs, shader_depth_fs);
     render.sky_program = gfx_program(shader_sky_vs, shader_sky_fs);
     render.points_program = gfx_program(shader_points_vs, shader_points_fs);
     render.glyph_program = gfx_program(shader_glyph_vs, shader_glyph_fs);
     render.overlay_program = gfx_program(shader_overlay_vs, shader_overlay_fs);
-    if (!render.lit_program || !render.depth_program || !render.sky_program || !render.points_program ||
+    if (!lit || !render.depth_program || !render.sky_program || !render.points_program ||
         !render.glyph_program || !render.overlay_program || !text_init(&render.text))
         return false;
     render_locations();
@@ -153,7 +182,8 @@ bool render_init(void)
 
 void render_free(void)
 {
-    glDeleteProgram(render.lit_program);
+    for (int kind = 0; kind < RENDER_LIT_KINDS; kind++)
+        glDeleteProgram(render.lit_programs[kind]);
     glDeleteProgram(render.depth_program);
     glDeleteProgram(render.sky_program);
     glDeleteProgram(render.points_program);
@@ -319,21 +349,23 @@ void render_color_pass(void)
         render_draw_sky();
     glEnable(GL_DEPTH_TEST);
 
-    GLuint p = render.lit_program;
-    const render_lit_uniforms *u = &render.lit;
-    glUseProgram(p);
-    glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, render.view_projection.m);
-    glUniformMatrix4fv(u->shadow_matrix, 1, GL_FALSE, render.shadow_matrix.m);
-    glUniform3fv(u->sun_direction, 1, &f->sun_direction.x);
-    glUniform3fv(u->camera, 1, &f->eye.x);
-    glUniform3fv(u->horizon, 1, &f->horizon.x);
-    glUniform1f(u->fog_density, f->fog_density);
-    glUniform1i(u->detail, 0);
-    glUniform1i(u->surface, 1);
-    glUniform1i(u->shadow_map, 2);
-    glUniform1f(u->shadow_texel, 1.0f / RENDER_SHADOW_MAP_SIZE);
-    glUniform3fv(u->grade, 1, &f->grade.x);
-    glUniform3fv(u->sun_color, 1, &f->sun_color.x);
+    /* The frame's uniforms, in each lit program; render_mesh_runs picks. */
+    for (int kind = RENDER_LIT_KINDS - 1; kind >= 0; kind--) {
+        const render_lit_uniforms *u = &render.lits[kind];
+        glUseProgram(render.lit_program = render.lit_programs[kind]);
+        glUniformMatrix4fv(u->view_projection, 1, GL_FALSE, render.view_projection.m);
+        glUniformMatrix4fv(u->shadow_matrix, 1, GL_FALSE, render.shadow_matrix.m);
+        glUniform3fv(u->sun_direction, 1, &f->sun_direction.x);
+        glUniform3fv(u->camera, 1, &f->eye.x);
+        glUniform3fv(u->horizon, 1, &f->horizon.x);
+        glUniform1f(u->fog_density, f->fog_density);
+        glUniform1i(u->detail, 0);
+        glUniform1i(u->surface, 1);
+        glUniform1i(u->shadow_map, 2);
+        glUniform1f(u->shadow_texel, 1.0f / RENDER_SHADOW_MAP_SIZE);
+        glUniform3fv(u->grade, 1, &f->grade.x);
+        glUniform3fv(u->sun_color, 1, &f->sun_color.x);
+    }
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, render.shadow_texture);
 }
@@ -369,7 +401,11 @@ void render_mesh_runs(const gfx_mesh *mesh, const int *firsts, const int *index_
         gfx_mesh_draw_runs(mesh, firsts, index_counts, count);
         return;
     }
-    const render_lit_uniforms *u = &render.lit;
+    render_lit_kind kind = material->detail_terrain ? RENDER_LIT_TERRAIN
+                           : material->detail_texture || material->surface_texture ? RENDER_LIT_TEXTURED
+                                                                                   : RENDER_LIT_PLAIN;
+    const render_lit_uniforms *u = &render.lits[kind];
+    glUseProgram(render.lit_program = render.lit_programs[kind]);
     glUniformMatrix4fv(u->model, 1, GL_FALSE, model->m);
     glUniform4fv(u->tint, 1, material->tint);
     glUniform1f(u->unlit, material->unlit ? 1.0f : 0.0f);
@@ -378,10 +414,8 @@ void render_mesh_runs(const gfx_mesh *mesh, const int *firsts, const int *index_
     glUniform1f(u->detail_amount, material->detail_texture ? material->detail_amount : 0.0f);
     glUniform1f(u->detail_per_m, material->detail_per_m);
     glUniform3fv(u->detail_offset, 1, &material->detail_offset.x);
-    glUniform1f(u->detail_terrain, material->detail_terrain ? 1.0f : 0.0f);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, material->surface_texture ? material->surface_texture : render.white_texture_2d);
-    glUniform1f(u->surface_amount, material->surface_texture ? 1.0f : 0.0f);
     bool blend = material->transparent;
     if (blend) {
         glEnable(GL_BLEND);

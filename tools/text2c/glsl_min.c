@@ -316,7 +316,10 @@ int glsl_minify(char **texts, size_t *lengths, int count)
                 written.length = glsl_min_float(t, number);
                 written.start = number;
             }
-            if (i > 0 && glsl_min_needs_blank(last, written))
+            /* A preprocessor line starts a line of its own. */
+            if (t.start[0] == '#' && n > 0 && out[n - 1] != '\n')
+                out[n++] = '\n';
+            else if (i > 0 && glsl_min_needs_blank(last, written))
                 out[n++] = ' ';
             memcpy(out + n, written.start, written.length);
             last.start = out + n;

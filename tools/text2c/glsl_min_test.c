@@ -93,6 +93,12 @@ static void preprocessor_lines_are_kept_whole(void **state)
                     "#define SCALE 2.0\nvoid main(){}\n");
 }
 
+static void preprocessor_lines_after_code_start_a_line(void **state)
+{
+    assert_minified("uniform float u_a;\n#ifdef B\nuniform float u_b;\n#endif\nvoid main() {}\n",
+                    "uniform float u_a;\n#ifdef B\nuniform float u_b;\n#endif\nvoid main(){}\n");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -102,6 +108,7 @@ int main(void)
         cmocka_unit_test(every_name_of_a_declaration_list_is_renamed),
         cmocka_unit_test(floats_lose_only_needless_digits),
         cmocka_unit_test(preprocessor_lines_are_kept_whole),
+        cmocka_unit_test(preprocessor_lines_after_code_start_a_line),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }

@@ -3,6 +3,10 @@
 // glints on sunlit snow; height fog that takes the sun's colour towards
 // it; a filmic tone curve and the beat's colour grade. Light is summed in
 // linear terms (colours squared in, square root out).
+// Compiled three ways (render.c): plain; LIT_TEXTURED, with the 3-D detail
+// and the 2-D surface texture; LIT_TERRAIN, with the terrain's rock and
+// snow. A software rasteriser runs both sides of every branch, so what a
+// surface does not need is left out of its program, not skipped.
 uniform vec3 u_sun_direction;
 uniform vec3 u_sun_color;       // linear, may exceed 1
 uniform vec3 u_camera;
@@ -18,10 +22,8 @@ uniform sampler3D u_detail;
 uniform float u_detail_per_m;
 uniform float u_detail_amount;
 uniform vec3 u_detail_offset;
-uniform float u_detail_terrain; // 1 = terrain: two scales, rock on slopes
-// 2-D texture through the vertex uv (the flag).
+// 2-D texture through the vertex uv (the flag); white where there is none.
 uniform sampler2D u_surface;
-uniform float u_surface_amount;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;
 in vec3 v_world;
@@ -29,6 +31,7 @@ in vec3 v_normal;
 in vec4 v_color;
 in vec2 v_uv;
 in vec3 v_shadow;
+in float v_thinning;
 out vec4 o_color;
 
 const vec3 SKY = vec3(0.2, 0.32, 0.68) * 0.8;
@@ -48,12 +51,6 @@ float sun_visibility(vec3 p, float slope)
     return lit * 0.25;
 }
 
-// A fixed random value per cell of world space: glints stay put.
-float cell_hash(vec3 cell)
-{
-    return fract(sin(dot(cell, vec3(12.9898, 78.233, 37.719))) * 43758.5453);
-}
-
 void main()
 {
     vec3 normal = normalize(gl_FrontFacing ? v_normal : -v_normal);
@@ -61,67 +58,59 @@ void main()
     float distance = length(to_eye);
     vec3 view = to_eye / distance;
     vec3 albedo = v_color.rgb * u_tint.rgb;
-    // A detail texture tints the surface (2.0: its colours are the
-    // surface's, vertex colour 0.5 grey). The terrain samples it at two
-    // scales, the second at an odd ratio so their repeats never line up,
-    // and far away the fine one, whose repeat would show as a regular
-    // pattern across a mountainside, fades out.
-    vec3 p = (v_world + u_detail_offset) * u_detail_per_m;
+#ifdef LIT_TERRAIN
+    // The texture at two scales, the second at an odd ratio so their
+    // repeats never line up; far away the fine one, whose repeat would
+    // show as a regular pattern across a mountainside, fades out. Rock
+    // where the slope sheds snow (past about 35 degrees) or the vertex
+    // colour says so (the wind-stripped peaks), its edge broken by the
+    // coarse texture; snow holds on the flats.
+    vec3 p = v_world * u_detail_per_m;
     vec3 fine = texture(u_detail, p).rgb, coarse = texture(u_detail, p * 0.137 + 0.31).rgb;
-    float far = clamp(distance / 300.0, 0.0, 1.0);
-    vec3 detail = mix(fine * 2.0, mix(fine * coarse * 1.6, coarse * 1.15, far), u_detail_terrain);
-    // Terrain: rock where the slope sheds snow (past about 35 degrees) or
-    // the vertex colour says so (the wind-stripped peaks), its edge broken
-    // by the coarse texture; snow holds on the flats.
+    vec3 detail = mix(fine * coarse * 1.6, coarse * 1.15, clamp(distance / 300.0, 0.0, 1.0));
     float rock = clamp(max((0.9 - normal.y) * 6.0, (0.92 - v_color.g) * 3.0) + coarse.g - 0.55, 0.0, 1.0);
-    rock = smoothstep(0.2, 0.6, rock) * u_detail_terrain;
-    albedo *= mix(vec3(1.0), detail, u_detail_amount * (1.0 - u_detail_terrain * 0.7));
-    albedo = mix(albedo, ROCK * detail, rock);
-    albedo = mix(albedo, albedo * texture(u_surface, v_uv).rgb, u_surface_amount);
+    rock = smoothstep(0.2, 0.6, rock);
+    albedo = mix(albedo * mix(vec3(1.0), detail, 0.3 * u_detail_amount), ROCK * detail, rock);
+#endif
+#ifdef LIT_TEXTURED
+    // The detail texture tints the surface (2.0: its colours are the
+    // surface's, vertex colour 0.5 grey).
+    albedo *= mix(vec3(1.0), texture(u_detail, (v_world + u_detail_offset) * u_detail_per_m).rgb * 2.0,
+                  u_detail_amount) * texture(u_surface, v_uv).rgb;
+#endif
     albedo *= albedo;
-    // Wind-packed drifts: two trains of ripples across the snow (a few
-    // metres and about one), bent by each other and by the coarse texture
-    // so they never look ruled, tilt the normal by their exact slope; the
-    // drifts take the sun on one side and the blue sky on the other.
-    // Faded out before a ripple gets too thin for its pixels.
-    // Drifts and glints are near terrain only: far fragments skip them.
-    bool near_snow = u_detail_terrain > 0.5 && distance < 45.0;
-    if (near_snow) {
-        vec2 q = v_world.xz;
-        vec2 k1 = vec2(1.9, 0.7), k2 = vec2(-2.3, 4.1);
-        float bend = 0.8 * sin(dot(q, k2 * 0.31)) + 11.0 * coarse.r;
-        vec2 slope = cos(dot(q, k1) + bend) * (k1 + 0.8 * cos(dot(q, k2 * 0.31)) * k2 * 0.31) * 0.1
-                   + cos(dot(q, k2) + bend) * k2 * 0.02;
-        float drift = (1.0 - rock) * clamp(1.5 - distance / 30.0, 0.0, 1.0);
-        normal = normalize(normal - vec3(slope.x, 0.0, slope.y) * drift);
-    }
 
     float facing = dot(normal, u_sun_direction);
     float sun = max(facing, 0.0) * sun_visibility(v_shadow, 1.0 - abs(facing));
-    float sky = 0.55 + 0.45 * normal.y;
-    float bounce = 0.5 - 0.5 * normal.y;
-    vec3 light = u_sun_color * sun + SKY * sky + u_sun_color * bounce * 0.12;
-    vec3 color = albedo * light;
+    // Sky light from above, the sun's bounce off the snow from below.
+    vec3 color = albedo * (u_sun_color * (sun + 0.06 - 0.06 * normal.y) + SKY * (0.55 + 0.45 * normal.y));
+#ifdef LIT_TERRAIN
     // Glints: each 8 cm cell of sunlit snow has a tilted facet that flashes
-    // when it mirrors the sun into the eye; faded out before the cells get
-    // smaller than a few pixels, so they never shimmer.
-    if (near_snow && distance < 24.0) {
-        vec3 cell = floor(v_world * 12.0);
-        vec3 facet = normalize(normal + (vec3(cell_hash(cell), cell_hash(cell + 7.1), cell_hash(cell + 3.3)) - 0.5) * 0.5);
-        float mirror = max(dot(reflect(-view, facet), u_sun_direction), 0.0);
-        float glint = step(0.6, cell_hash(cell + 11.0)) * pow(mirror, 90.0) * (1.0 - rock);
-        color += u_sun_color * sun * glint * 6.0 * clamp(2.0 - distance / 12.0, 0.0, 1.0);
-    }
+    // when it mirrors the sun into the eye. The cell's random tilt is a
+    // hash of fract and dot only (a sine hash differs between GPUs). Faded
+    // out before the cells get smaller than a few pixels, so they never
+    // shimmer.
+    vec3 cell = fract(floor(v_world * 12.0) * vec3(0.1031, 0.1030, 0.0973));
+    cell += dot(cell, cell.yzx + 33.33);
+    vec3 tilt = fract((cell.xxy + cell.yzz) * cell.zyx) - 0.5;
+    float mirror = max(dot(normalize(normal + tilt * 0.5), normalize(view + u_sun_direction)), 0.0);
+    mirror *= mirror;
+    mirror *= mirror;
+    mirror *= mirror;
+    mirror *= mirror;
+    mirror *= mirror;
+    mirror *= mirror;
+    color += u_sun_color * sun * mirror * mirror * step(0.6, tilt.z + 0.5) * (1.0 - rock) * 4.0
+           * clamp(2.0 - distance / 12.0, 0.0, 1.0);
+#endif
 
-    // Height fog: denser low down, thinning above the valley (1/e every
-    // 80 m: the ray's mean density), and lit by the sun when looking
-    // towards it.
-    float rise = v_world.y - u_camera.y;
-    float thinning = abs(rise) > 1.0 ? (exp(-u_camera.y / 80.0) - exp(-v_world.y / 80.0)) * 80.0 / rise
-                                     : exp(-u_camera.y / 80.0);
-    float fog = 1.0 - exp(-distance * u_fog_density * max(thinning, 0.05));
-    // The glow is the air's, as bright as the horizon: none in black space.
-    vec3 air = u_horizon * u_horizon * (1.0 + u_sun_color * 0.2 * pow(max(dot(-view, u_sun_direction), 0.0), 8.0));
+    // Height fog, lit by the sun when looking towards it; the glow is the
+    // air's, as bright as the horizon: none in black space.
+    float fog = 1.0 - exp(-distance * u_fog_density * v_thinning);
+    float toward = max(-dot(view, u_sun_direction), 0.0);
+    toward *= toward;
+    toward *= toward;
+    vec3 air = u_horizon * u_horizon * (1.0 + u_sun_color * 0.2 * toward * toward);
     color = mix(color, air, fog) * u_grade;
     // A filmic curve (a toe and a soft shoulder); emissive surfaces keep
     // their own colour, only fogged.

@@ -16,12 +16,17 @@ out vec4 o_color;
 void main()
 {
     vec3 ray = normalize(u_ray_forward + v_ndc.x * u_ray_right + v_ndc.y * u_ray_up);
-    float height = clamp(ray.y, 0.0, 1.0);
-    vec3 color = mix(u_horizon * u_horizon, u_zenith * u_zenith, pow(height, 0.45));
-    float sun = max(dot(ray, u_sun_direction), 0.0);
-    // The glow and the disc shine through the air, as bright as the
-    // horizon: none in black space.
-    color += u_horizon * u_horizon * u_sun_color * (0.2 * pow(sun, 8.0) + 0.3 * pow(sun, 64.0) + 4.0 * smoothstep(0.9994, 0.9997, sun));
+    vec3 color = mix(u_horizon * u_horizon, u_zenith * u_zenith, pow(clamp(ray.y, 0.0, 1.0), 0.45));
+    // The glow (the cosine to the 8th and 64th powers, by squaring) and
+    // the disc shine through the air, as bright as the horizon.
+    float sun = max(dot(ray, u_sun_direction), 0.0), disc = smoothstep(0.9994, 0.9997, sun);
+    sun *= sun;
+    sun *= sun;
+    sun *= sun;
+    float halo = sun * sun;
+    halo *= halo;
+    halo *= halo;
+    color += u_horizon * u_horizon * u_sun_color * (0.2 * sun + 0.3 * halo + 4.0 * disc);
     color *= u_grade;
     color = color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14);
     // The curve greys the brights; winter light keeps its colours.
