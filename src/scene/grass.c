@@ -13,8 +13,11 @@
 #define GRASS_SPREAD 0.7f
 /* Roots scatter over a small disc around the tuft's centre, m. */
 #define GRASS_ROOT_SCATTER_M 0.04f
-/* Blade width at the root, m; it narrows linearly to the tip. */
-#define GRASS_ROOT_WIDTH_M 0.014f
+/* Blade width at the root, m. Hoar frost thickens the upper blade: it
+   keeps most of its width to two thirds up (1 - along^2) and then
+   narrows to the tip, so the white reaches the screen as more than a
+   dot. */
+#define GRASS_ROOT_WIDTH_M 0.018f
 /* Normal = up * this + the ribbon's own normal, normalised. */
 #define GRASS_NORMAL_UP_WEIGHT 2.0f
 /* Colours: dark grey root, white frozen tip. */
@@ -111,11 +114,12 @@ static void grass_build_blade(rng_state *rng, vec3 position, geometry *g)
         if (face.y < 0)
             face = vec3_scale(face, -1);
         vec3 normal = vec3_normalize(vec3_add(face, vec3_make(0, GRASS_NORMAL_UP_WEIGHT, 0)));
-        /* Dark at the root, hoar frost on the upper blade (an S-curve:
-           nearly white from three quarters up), not only at its last
-           point: the ribbon narrows to nothing at the tip, so a linear
-           blend would leave a dark speck with a white dot. */
-        float frost = along * along * (3 - 2 * along);
+        /* Dark at the root, hoar frost on the upper blade (1 - (1 - a)^3:
+           nearly white from half-way up), not only at its last point: the
+           ribbon narrows to nothing at the tip, so a linear blend would
+           leave a dark speck with a white dot. */
+        float bare = 1 - along;
+        float frost = 1 - bare * bare * bare;
         float color[4] = {GRASS_ROOT_R + (GRASS_TIP_R - GRASS_ROOT_R) * frost,
                           GRASS_ROOT_G + (GRASS_TIP_G - GRASS_ROOT_G) * frost,
                           GRASS_ROOT_B + (GRASS_TIP_B - GRASS_ROOT_B) * frost, 1};
@@ -123,7 +127,7 @@ static void grass_build_blade(rng_state *rng, vec3 position, geometry *g)
             geometry_vertex_uv(g, spine[k], normal, color, 0.5f, 1);
             break;
         }
-        vec3 half_width = vec3_scale(side, GRASS_ROOT_WIDTH_M * 0.5f * (1 - along));
+        vec3 half_width = vec3_scale(side, GRASS_ROOT_WIDTH_M * 0.5f * (1 - along * along));
         geometry_vertex_uv(g, vec3_sub(spine[k], half_width), normal, color, 0, along);
         geometry_vertex_uv(g, vec3_add(spine[k], half_width), normal, color, 1, along);
     }

@@ -10,7 +10,11 @@ out vec4 o_color;
 
 void main()
 {
-    if (texture(u_atlas, v_uv).r < 0.5)
+    // The texel is picked in the shader, at full float precision: a
+    // texture unit may round coordinates coarser (the browser's software
+    // WebGL does), which moves the big digit's edges by a pixel here and
+    // there.
+    if (texelFetch(u_atlas, ivec2(v_uv * vec2(textureSize(u_atlas, 0))), 0).r < 0.5)
         discard;
     float fog = 1.0 - exp(-v_distance * u_fog_density);
     o_color = vec4(mix(u_color.rgb, u_horizon, fog), u_color.a);

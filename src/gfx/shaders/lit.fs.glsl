@@ -71,6 +71,14 @@ void main()
     float rock = clamp(max((0.9 - normal.y) * 6.0, (0.92 - v_color.g) * 3.0) + coarse.g - 0.55, 0.0, 1.0);
     rock = smoothstep(0.2, 0.6, rock);
     albedo = mix(albedo * mix(vec3(1.0), detail, 0.3 * u_detail_amount), ROCK * detail, rock);
+    // Wind-packed drifts: ripples about 3 m apart across the snow, bent by
+    // both textures so they never look ruled, tilt the normal by their
+    // slope: each takes the sun on one side and the blue sky on the other.
+    // Faded out before a ripple gets too thin for its pixels.
+    vec2 wind = vec2(1.9, 0.7);
+    float drift = cos(dot(v_world.xz, wind) + 11.0 * coarse.r + 4.0 * fine.g) * (1.0 - rock)
+                * clamp(1.5 - distance / 30.0, 0.0, 1.0);
+    normal = normalize(normal - vec3(wind.x, 0.0, wind.y) * drift * 0.12);
 #endif
 #ifdef LIT_TEXTURED
     // The detail texture tints the surface (2.0: its colours are the
