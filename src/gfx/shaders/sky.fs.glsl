@@ -30,6 +30,6 @@ void main()
     color *= u_grade;
     color = color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14);
     // The curve greys the brights; winter light keeps its colours.
-    color = max(mix(vec3(dot(color, vec3(0.3, 0.59, 0.11))), color, 1.3), 0.0);
+    color = max(mix(vec3(dot(color, vec3(0.3, 0.59, 0.11))), color, 1.45), 0.0);
     o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), 1.0);
 }
