@@ -21,9 +21,9 @@
 /* Normal = up * this + the ribbon's own normal, normalised. */
 #define GRASS_NORMAL_UP_WEIGHT 2.0f
 /* Colours: dark grey root, white frozen tip. */
-#define GRASS_ROOT_R 0.22f
-#define GRASS_ROOT_G 0.22f
-#define GRASS_ROOT_B 0.24f
+#define GRASS_ROOT_R 0.15f
+#define GRASS_ROOT_G 0.15f
+#define GRASS_ROOT_B 0.17f
 #define GRASS_TIP_R 0.97f
 #define GRASS_TIP_G 0.98f
 #define GRASS_TIP_B 1.00f
@@ -114,12 +114,12 @@ static void grass_build_blade(rng_state *rng, vec3 position, geometry *g)
         if (face.y < 0)
             face = vec3_scale(face, -1);
         vec3 normal = vec3_normalize(vec3_add(face, vec3_make(0, GRASS_NORMAL_UP_WEIGHT, 0)));
-        /* Dark at the root, hoar frost on the upper blade (1 - (1 - a)^3:
-           nearly white from half-way up), not only at its last point: the
+        /* Dark at the root, hoar frost on the upper blade (1 - (1 - a)^2:
+           mostly white from half-way up), not only at its last point: the
            ribbon narrows to nothing at the tip, so a linear blend would
            leave a dark speck with a white dot. */
         float bare = 1 - along;
-        float frost = 1 - bare * bare * bare;
+        float frost = 1 - bare * bare;
         float color[4] = {GRASS_ROOT_R + (GRASS_TIP_R - GRASS_ROOT_R) * frost,
                           GRASS_ROOT_G + (GRASS_TIP_G - GRASS_ROOT_G) * frost,
                           GRASS_ROOT_B + (GRASS_TIP_B - GRASS_ROOT_B) * frost, 1};
