@@ -69,6 +69,7 @@ static struct {
     GLuint white_texture_2d, white_texture_3d;
     render_frame frame;
     render_pass pass;
+    bool sky_pending;                   /* the colour pass' sky is still to draw */
     mat4 view_projection, sun_view_projection, shadow_matrix;
     GLint target_framebuffer;
 } render;
@@ -308,9 +309,15 @@ void render_shadow_pass(void)
     glUniformMatrix4fv(render.depth_view_projection, 1, GL_FALSE, render.sun_view_projection.m);
 }
 
+/* The sky goes behind what is opaque, drawn once that is in the depth
+ * buffer (before the first see-through thing, or at the pass' end): its
+ * pixels under the ground are then never shaded. */
 static void render_draw_sky(void)
 {
     const render_frame *f = &render.frame;
+    if (!render.sky_pending)
+        return;
+    render.sky_pending = false;
     vec3 forward = vec3_normalize(vec3_sub(f->target, f->eye));
     vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
     vec3 up = vec3_cross(right, forward);
@@ -328,7 +335,14 @@ static void render_draw_sky(void)
     glUniform3fv(u->grade, 1, &f->grade.x);
     glUniform3fv(u->sun_color, 1, &f->sun_color.x);
     glBindVertexArray(render.empty_vertex_array);
+    /* On the far plane, at the depth the buffer is cleared to. */
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_LEQUAL);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glUseProgram(render.lit_program);
 }
 
 void render_color_pass(void)
@@ -344,10 +358,8 @@ void render_color_pass(void)
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_DEPTH_TEST);
-    if (f->sky)
-        render_draw_sky();
     glEnable(GL_DEPTH_TEST);
+    render.sky_pending = f->sky;
 
     /* The frame's uniforms, in each lit program; render_mesh_runs picks. */
     for (int kind = RENDER_LIT_KINDS - 1; kind >= 0; kind--) {
@@ -372,6 +384,7 @@ void render_color_pass(void)
 
 void render_end(void)
 {
+    render_draw_sky();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -390,6 +403,8 @@ void render_mesh_runs(const gfx_mesh *mesh, const int *firsts, const int *index_
 {
     if (count <= 0)
         return;
+    if (material->transparent && render.pass == RENDER_PASS_COLOR)
+        render_draw_sky();
     if (material->double_sided)
         glDisable(GL_CULL_FACE);
     else
@@ -445,6 +460,7 @@ void render_points(const void *points, int stride, int count, const float rgba[4
         return;
     if (count > RENDER_MAX_POINTS)
         count = RENDER_MAX_POINTS;
+    render_draw_sky();
     const render_frame *f = &render.frame;
     const render_points_uniforms *u = &render.points;
     glUseProgram(render.points_program);
