@@ -17,6 +17,11 @@
 #include "frame/frame.h"
 #include "sys/headless/offscreen.h"
 
+/* The intro never waits for the GPU, so gl_functions.h has no glFinish:
+ * the benchmark looks it up itself. */
+static void (*bench_finish)(void);
+#define glFinish() bench_finish()
+
 #define WARMUP_FRAMES 1
 #define TIMED_FRAMES 5
 #define QUICK_TIMED_FRAMES 3
@@ -92,6 +97,7 @@ int main(void)
         fprintf(stderr, "bench_render: no headless OpenGL 3.3 context\n");
         return 1;
     }
+    bench_finish = (void (*)(void))offscreen_gl_proc("glFinish");
     const char *quick = getenv("MM_BENCH_QUICK");
     int frames = quick && quick[0] == '1' ? QUICK_TIMED_FRAMES : TIMED_FRAMES;
     static film_gpu gpu;
