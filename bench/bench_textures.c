@@ -13,6 +13,10 @@
 #include "gfx/gfx.h"
 #include "sys/headless/offscreen.h"
 
+/* gl_functions.h has no glFinish (the intro never waits): looked up here. */
+static void (*bench_finish)(void);
+#define glFinish() bench_finish()
+
 #define REPETITIONS 5
 
 int main(void)
@@ -21,6 +25,7 @@ int main(void)
         fprintf(stderr, "bench_textures: no headless OpenGL 3.3 context\n");
         return 1;
     }
+    bench_finish = (void (*)(void))offscreen_gl_proc("glFinish");
     printf("%-10s %-12s %10s %10s %10s\n", "texture", "size", "generate", "upload", "texels");
     double total_generate = 0, total_upload = 0;
     for (int i = 0; i < FILM_TEXTURE_COUNT; i++) {
