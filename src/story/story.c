@@ -73,7 +73,9 @@ const story_camera_key story_camera_keys[] = {
     {22.5f, 0, {1.2f, 0.4f, -6}, {0, 0.1f, 8}},
     {22.5f, STORY_CUT, {33, 1.0f, 20}, {37.6f, 0.3f, 14.6f}},
     {24.5f, 0, {33.5f, 1.2f, 20.5f}, {38, 0.5f, 14.2f}},
-    {24.5f, FOLLOW, {1.2f, 0.4f, -6.5f}, {0, 0.1f, 8}},
+    {24.5f, STORY_CUT, {36, 2.2f, 2}, {46, 1.5f, 14}},
+    {30, 0, {50, 2.2f, 4}, {60, 1.5f, 17}},
+    {30, FOLLOW, {1.2f, 0.4f, -6.5f}, {0, 0.1f, 8}},
     {34, 0, {1.5f, 0.5f, -7}, {0, 0.1f, 8}},
     /* missing-mesh: the placeholder where the chalet should be, the
      * narrator before it */
