@@ -14,7 +14,7 @@
  *            GPU resources): a model_frame, a struct the owner defines and
  *            scene code passes on without looking in.
  *
- *     static const model_class flag_class = {"flag", flag_reset, flag_step, flag_draw, flag_free};
+ *     static const model_class flag_class = {MODEL_NAME("flag") flag_reset, flag_step, flag_draw, flag_free};
  *     model flag = model_make(&flag_class, flag_bounds);
  *     model_place(&flag, vec3_make(12, 3, -40));
  *     ...
@@ -50,8 +50,18 @@ typedef struct model model;
 /* Defined by the owner of the models (world/objects.h). */
 typedef struct model_frame model_frame;
 
+/* The name is read only by the dev build's --object, so the release keeps
+ * neither the texts nor the field: initialise it with MODEL_NAME("flag"). */
+#if MM_DEV
+#define MODEL_NAME(text) text,
+#else
+#define MODEL_NAME(text)
+#endif
+
 typedef struct model_class {
+#if MM_DEV
     const char *name;
+#endif
     void (*reset)(model *m, void *world);
     void (*step)(model *m, float dt, void *world);
     void (*draw)(const model *m, const scene_view *view, const model_frame *frame);

@@ -91,8 +91,8 @@ static void flag_pole_reset(model *m, void *context)
     flag_place(m);
 }
 
-static const model_class flag_class = {"flag", flag_reset_model, flag_step_model, flag_draw, 0};
-static const model_class flag_pole_class = {"flag-pole", flag_pole_reset, 0, flag_pole_draw, 0};
+static const model_class flag_class = {MODEL_NAME("flag") flag_reset_model, flag_step_model, flag_draw, 0};
+static const model_class flag_pole_class = {MODEL_NAME("flag-pole") flag_pole_reset, 0, flag_pole_draw, 0};
 
 const world_object_desc world_flag_pole_object = {
     .kind = &flag_pole_class,

@@ -59,8 +59,8 @@ static void propeller_draw(const model *m, const scene_view *view, const model_f
     render_mesh(&frame->gpu->meshes[FILM_OBJECT_PROPELLER], &placement, &paint);
 }
 
-static const model_class plane_class = {"plane", plane_reset, plane_step, plane_draw, 0};
-static const model_class propeller_class = {"propeller", plane_reset, plane_step, propeller_draw, 0};
+static const model_class plane_class = {MODEL_NAME("plane") plane_reset, plane_step, plane_draw, 0};
+static const model_class propeller_class = {MODEL_NAME("propeller") plane_reset, plane_step, propeller_draw, 0};
 
 /* ------------------------------------------------------------ the narrator */
 
@@ -140,7 +140,7 @@ static void narrator_draw(const model *m, const scene_view *view, const model_fr
     render_mesh(&frame->gpu->meshes[FILM_OBJECT_NARRATOR], &narrator.placement, &cloth);
 }
 
-static const model_class narrator_class = {"narrator", narrator_reset, narrator_step, narrator_draw, 0};
+static const model_class narrator_class = {MODEL_NAME("narrator") narrator_reset, narrator_step, narrator_draw, 0};
 
 /* ------------------------------------------------------------ smoke */
 
@@ -176,7 +176,7 @@ static void smoke_draw(const model *m, const scene_view *view, const model_frame
     render_points(puffs, sizeof puffs[0], count, soot);
 }
 
-static const model_class smoke_class = {"smoke", smoke_reset_model, smoke_step_model, smoke_draw, 0};
+static const model_class smoke_class = {MODEL_NAME("smoke") smoke_reset_model, smoke_step_model, smoke_draw, 0};
 
 const world_object_desc world_plane_object = {
     .kind = &plane_class,

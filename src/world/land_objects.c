@@ -93,7 +93,7 @@ static void terrain_draw(const model *m, const scene_view *view, const model_fra
     terrain_draw_visible(&gpu->meshes[FILM_OBJECT_TERRAIN], &placement, &material, view);
 }
 
-static const model_class terrain_class = {"terrain", 0, 0, terrain_draw, 0};
+static const model_class terrain_class = {MODEL_NAME("terrain") 0, 0, terrain_draw, 0};
 
 static void build_ice(geometry *g)
 {
@@ -115,7 +115,7 @@ static void ice_draw(const model *m, const scene_view *view, const model_frame *
     render_mesh(&gpu->meshes[FILM_OBJECT_ICE], &placement, &material);
 }
 
-static const model_class ice_class = {"ice", 0, 0, ice_draw, 0};
+static const model_class ice_class = {MODEL_NAME("ice") 0, 0, ice_draw, 0};
 
 /* Where the tufts stand, kept from the build. */
 static vec3 grass_spots[GRASS_TUFTS];
@@ -158,7 +158,7 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
     render_mesh_runs(&frame->gpu->meshes[FILM_OBJECT_GRASS], firsts, counts, runs, &placement, &frozen);
 }
 
-static const model_class grass_class = {"grass", 0, 0, grass_draw, 0};
+static const model_class grass_class = {MODEL_NAME("grass") 0, 0, grass_draw, 0};
 
 /* ------------------------------------------------------------ bushes */
 
@@ -199,7 +199,7 @@ static void bushes_draw(const model *m, const scene_view *view, const model_fram
 #endif
 }
 
-static const model_class bushes_class = {"bushes", 0, 0, bushes_draw, 0};
+static const model_class bushes_class = {MODEL_NAME("bushes") 0, 0, bushes_draw, 0};
 
 /* ------------------------------------------------------------ stone */
 
@@ -244,7 +244,7 @@ static void stone_draw(const model *m, const scene_view *view, const model_frame
     render_mesh(&frame->gpu->meshes[FILM_OBJECT_STONE], &reflected, &dim);
 }
 
-static const model_class stone_class = {"stone", stone_reset, 0, stone_draw, 0};
+static const model_class stone_class = {MODEL_NAME("stone") stone_reset, 0, stone_draw, 0};
 
 const world_object_desc world_terrain_object = {
     .kind = &terrain_class,

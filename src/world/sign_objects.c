@@ -61,7 +61,7 @@ static void memory_marker_draw(const model *m, const scene_view *view, const mod
     render_text("UNINITIALIZED MEMORY", &label, MEMORY_LABEL_HEIGHT_M, white);
 }
 
-static const model_class memory_marker_class = {"memory-marker", memory_marker_reset, 0, memory_marker_draw, 0};
+static const model_class memory_marker_class = {MODEL_NAME("memory-marker") memory_marker_reset, 0, memory_marker_draw, 0};
 
 /* ------------------------------------------------------------ the digit 2 */
 
@@ -80,7 +80,7 @@ static void digit_two_draw(const model *m, const scene_view *view, const model_f
     render_text("2", &placement, DIGIT_TWO_HEIGHT_M, bone);
 }
 
-static const model_class digit_two_class = {"digit-two", digit_two_reset, 0, digit_two_draw, 0};
+static const model_class digit_two_class = {MODEL_NAME("digit-two") digit_two_reset, 0, digit_two_draw, 0};
 
 /* ------------------------------------------------------------ cube */
 
@@ -148,7 +148,7 @@ static void cube_draw(const model *m, const scene_view *view, const model_frame 
     render_text("CHALET: MISSING MESH", &label, 0.6f, white);
 }
 
-static const model_class cube_class = {"missing-mesh-cube", cube_reset, 0, cube_draw, 0};
+static const model_class cube_class = {MODEL_NAME("missing-mesh-cube") cube_reset, 0, cube_draw, 0};
 
 const world_object_desc world_cube_object = {
     .kind = &cube_class,

@@ -55,7 +55,7 @@ static void snow_draw(const model *m, const scene_view *view, const model_frame 
 #endif
 }
 
-static const model_class snow_class = {"snow", snow_reset_model, snow_step_model, snow_draw, 0};
+static const model_class snow_class = {MODEL_NAME("snow") snow_reset_model, snow_step_model, snow_draw, 0};
 
 /* ------------------------------------------------------------ ones and zeros */
 
@@ -89,7 +89,7 @@ static void rain_draw(const model *m, const scene_view *view, const model_frame 
     render_glyphs(glyphs, rain->count, phosphor);
 }
 
-static const model_class rain_class = {"binary-rain", rain_reset, rain_step, rain_draw, 0};
+static const model_class rain_class = {MODEL_NAME("binary-rain") rain_reset, rain_step, rain_draw, 0};
 
 const world_object_desc world_snow_object = {
     .kind = &snow_class,
