@@ -17,6 +17,23 @@ void __main(void)
 {
 }
 
+/* Every square root compiles to one instruction (-fno-math-errno), but
+ * the link-time objects still name sqrtf and sqrt, so the linker pulls
+ * mingwex's versions in, and their unwind tables (.pdata, which the PE
+ * linker keeps whole) keep 624 bytes of code that nothing calls. These
+ * definitions answer the names instead and go with the unused code. */
+float sqrtf(float x)
+{
+    __asm__("sqrtss %1, %0" : "=x"(x) : "x"(x));
+    return x;
+}
+
+double sqrt(double x)
+{
+    __asm__("sqrtsd %1, %0" : "=x"(x) : "x"(x));
+    return x;
+}
+
 void win32_entry(void)
 {
     ExitProcess((UINT)main());
