@@ -1,6 +1,6 @@
 /* What the unpacked release asks of the system it lands on: glibc symbols
- * no newer than GLIBC_2.17 (2012), SDL2 functions that SDL 2.0.8 (2018)
- * already had, and no library beyond libc, libm and libSDL2 (libGL comes
+ * no newer than GLIBC_2.17 (2012), SDL2 functions (imported or looked up by
+ * name) that SDL 2.0.8 (2018) already had, and no library beyond libc, libm and libSDL2 (libGL comes
  * through SDL's loader). The program is unpacked the way the stub does it,
  * from the line its `tail -n +N` names, with the xz options its decoding
  * line gives. */
@@ -77,7 +77,11 @@ static void every_sdl_function_it_calls_exists_in_sdl_2_0_8(void **state)
     static char list[65536];
     test_read_file(SDL_FUNCTIONS_FILE, list, sizeof list);
     assert_true(in_sdl_2_0_8(list, "SDL_Init"));  /* the list was read */
-    test_run_command(&run, "readelf -Ds -W %s | awk '$7 == \"UND\" && $8 ~ /^SDL_/ {print $8}'", elf_path);
+    /* The release imports SDL_LoadFunction and looks the other functions
+     * up by name (sys/sdl/sys_sdl_imports.h): every SDL function name in
+     * the program, imported or in that table (the names with a lower-case
+     * letter: SDL_VIDEODRIVER is an environment variable). */
+    test_run_command(&run, "strings -n 6 %s | grep -E '^SDL_[A-Za-z0-9_]*[a-z][A-Za-z0-9_]*$' | sort -u", elf_path);
     assert_int_equal(run.status, 0);
     int imports = 0;
     static char names[TEST_OUTPUT_BYTES];

@@ -2,9 +2,13 @@
 #include "sys/sys.h"
 
 #include <SDL.h>
+#include <dlfcn.h>
+#include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "config.h"
+#include "sys/sdl/sys_sdl_imports.h"
 #include "sys/sdl/sys_sdl_quit.h"
 
 static struct {
@@ -18,6 +22,23 @@ static struct {
     uint64_t counter_hz;
     bool quit_watched;  /* the release's watcher thread owns the event queue */
 } sys;
+
+#if !MM_DEV
+sys_sdl_table sys_sdl_imported;
+
+void sys_sdl_import(void)
+{
+#define SYS_SDL_NAME(name) #name "\0"
+    static const char names[] = SYS_SDL_IMPORTS(SYS_SDL_NAME);
+#undef SYS_SDL_NAME
+    void **slot = sys_sdl_imported.slot;
+    for (const char *name = names; *name; name += strlen(name) + 1)
+        if (!(*slot++ = SDL_LoadFunction(RTLD_DEFAULT, name))) {
+            fputs("missing-mesh: needs SDL 2.0.8 or later\n", stderr);
+            _exit(1);
+        }
+}
+#endif
 
 static bool sys_has_display(void)
 {

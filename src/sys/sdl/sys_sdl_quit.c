@@ -1,5 +1,6 @@
 /* sys_sdl_quit.c — quit requests: events, signals and the release's fast exit. */
 #include "sys/sdl/sys_sdl_quit.h"
+#include "sys/sdl/sys_sdl_imports.h"
 
 #include <signal.h>
 #include <unistd.h>

@@ -13,6 +13,8 @@
 #if !MM_DEV
 #include <unistd.h>
 
+#include "sys/sdl/sys_sdl_imports.h"
+
 #if !defined(__x86_64__)
 #error "the release entry point is written for x86-64 Linux"
 #endif
@@ -24,6 +26,7 @@ int main(void);
 __attribute__((used, noreturn)) void sys_release_start(void);
 __attribute__((used, noreturn)) void sys_release_start(void)
 {
+    sys_sdl_import();
     _exit(main());
 }
 
