@@ -4,7 +4,9 @@
  * and a version entry besides its name (48 bytes, 7 packed, measured with
  * the size report); the release imports two, SDL_LoadObject and
  * SDL_LoadFunction, and looks the others up by name before main runs
- * (sys_sdl_import, from sys_sdl_start.c). Included after <SDL.h>, this
+ * (sys_sdl_import, from sys_sdl_start.c); the C library's functions that
+ * are neither data (stderr) nor needed to report a failed look-up go the
+ * same way (libc_sdl.c). Included after <SDL.h>, this
  * header turns every call of a listed function into a call through the
  * table, so the code reads as plain SDL calls. The dev build and the tests
  * link SDL directly. tests/abi_test checks the names against SDL 2.0.8.
@@ -13,18 +15,31 @@
 #define MM_SYS_SDL_IMPORTS_H
 
 #include <SDL.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "config.h"
 
 #if !MM_DEV
-/* Every SDL function the release calls but the two that load the rest. */
+/* Every SDL function the release calls but the one that finds the rest,
+ * then the C library's that libc_sdl.c answers. */
 #define SYS_SDL_IMPORTS(X)                                                                                  \
     X(SDL_getenv) X(SDL_setenv) X(SDL_Init) X(SDL_GetCurrentVideoDriver) X(SDL_GL_SetAttribute)             \
     X(SDL_GetDesktopDisplayMode) X(SDL_CreateWindow) X(SDL_GL_CreateContext) X(SDL_GL_SetSwapInterval)     \
     X(SDL_ShowCursor) X(SDL_GetPerformanceFrequency) X(SDL_GetPerformanceCounter) X(SDL_GL_GetProcAddress) \
     X(SDL_GL_GetDrawableSize) X(SDL_GL_SwapWindow) X(SDL_PollEvent) X(SDL_InitSubSystem)                   \
     X(SDL_OpenAudioDevice) X(SDL_PauseAudioDevice) X(SDL_LockAudioDevice) X(SDL_UnlockAudioDevice)         \
-    X(SDL_CloseAudioDevice) X(SDL_CreateThread) X(SDL_WaitEventTimeout)
+    X(SDL_CloseAudioDevice) X(SDL_CreateThread) X(SDL_WaitEventTimeout) SYS_LIBC_IMPORTS(X)
+#define SYS_LIBC_IMPORTS(X)                                                                                 \
+    X(floorf) X(ceilf) X(floor) X(fminf) X(fmaxf) X(sinf) X(sincosf) X(tanf) X(atan2f) X(expf) X(malloc)    \
+    X(free) X(atof) X(strcmp) X(qsort) X(fputc) X(sigaction)
+
+/* glibc declares it only for _GNU_SOURCE; gcc calls it for a sine and a
+ * cosine of one angle. */
+void sincosf(float x, float *sine, float *cosine);
 
 #define SYS_SDL_POINTER(name) __typeof__(name) *name;
 typedef union sys_sdl_table {
