@@ -2,7 +2,6 @@
 #include "sys/sys.h"
 
 #include <SDL.h>
-#include <dlfcn.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
@@ -31,12 +30,21 @@ void sys_sdl_import(void)
 #define SYS_SDL_NAME(name) #name "\0"
     static const char names[] = SYS_SDL_IMPORTS(SYS_SDL_NAME);
 #undef SYS_SDL_NAME
+    /* The libraries the program is linked with, so each is loaded already;
+     * a name is looked up in each in turn. */
+    static const char *const libraries[] = {"libSDL2-2.0.so.0", "libm.so.6", "libc.so.6"};
+    void *handles[3];
+    for (int i = 0; i < 3; i++)
+        handles[i] = SDL_LoadObject(libraries[i]);
     void **slot = sys_sdl_imported.slot;
-    for (const char *name = names; *name; name += strlen(name) + 1)
-        if (!(*slot++ = SDL_LoadFunction(RTLD_DEFAULT, name))) {
+    for (const char *name = names; *name; name += strlen(name) + 1, slot++) {
+        for (int i = 0; i < 3 && !*slot; i++)
+            *slot = handles[i] ? SDL_LoadFunction(handles[i], name) : 0;
+        if (!*slot) {
             fputs("missing-mesh: needs SDL 2.0.8 or later\n", stderr);
             _exit(1);
         }
+    }
 }
 #endif
 

@@ -24,7 +24,7 @@
 #include "config.h"
 
 #if !MM_DEV
-/* Every SDL function the release calls but the one that finds the rest,
+/* Every SDL function the release calls but the two that find the rest,
  * then the C library's that libc_sdl.c answers. */
 #define SYS_SDL_IMPORTS(X)                                                                                  \
     X(SDL_getenv) X(SDL_setenv) X(SDL_Init) X(SDL_GetCurrentVideoDriver) X(SDL_GL_SetAttribute)             \
