@@ -2,9 +2,12 @@
 #include "sys/sys.h"
 
 #include <SDL.h>
+#include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "config.h"
+#include "sys/sdl/sys_sdl_imports.h"
 #include "sys/sdl/sys_sdl_quit.h"
 
 static struct {
@@ -18,6 +21,32 @@ static struct {
     uint64_t counter_hz;
     bool quit_watched;  /* the release's watcher thread owns the event queue */
 } sys;
+
+#if !MM_DEV
+sys_sdl_table sys_sdl_imported;
+
+void sys_sdl_import(void)
+{
+#define SYS_SDL_NAME(name) #name "\0"
+    static const char names[] = SYS_SDL_IMPORTS(SYS_SDL_NAME);
+#undef SYS_SDL_NAME
+    /* The libraries the program is linked with, so each is loaded already;
+     * a name is looked up in each in turn. */
+    static const char *const libraries[] = {"libSDL2-2.0.so.0", "libm.so.6", "libc.so.6"};
+    void *handles[3];
+    for (int i = 0; i < 3; i++)
+        handles[i] = SDL_LoadObject(libraries[i]);
+    void **slot = sys_sdl_imported.slot;
+    for (const char *name = names; *name; name += strlen(name) + 1, slot++) {
+        for (int i = 0; i < 3 && !*slot; i++)
+            *slot = handles[i] ? SDL_LoadFunction(handles[i], name) : 0;
+        if (!*slot) {
+            fputs("missing-mesh: needs SDL 2.0.8 or later\n", stderr);
+            _exit(1);
+        }
+    }
+}
+#endif
 
 static bool sys_has_display(void)
 {
