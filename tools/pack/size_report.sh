@@ -38,18 +38,7 @@ readelf -SW "$full" | sed -n 's/^ *\[ *[0-9]*\] *//p' |
     awk '$2 == "PROGBITS" && $7 ~ /A/ && $1 ~ /^\.(text|init|fini|rodata|data)/ { print $1, $3, $4, $5 }' \
         >"$work/sections"
 nm -S --defined-only -n "$full" | awk 'NF == 4 && $3 ~ /^[rRdD]$/' >"$work/data"
-# Public data (shader sources, story tables) by the object that defines it.
-for object in "$@"; do
-    module=${object#*/src/}
-    gcc-nm --defined-only "$object" 2>/dev/null | awk -v m="${module%.o}" 'NF == 3 && $2 ~ /^[rRdD]$/ { print m, $3 }'
-done >"$work/public"
-objdump -d -l --no-show-raw-insn "$full" >"$work/code"
-# Every aligned 8-byte word of the tables, as pointers into them may be: the
-# x86-64 release is linked at a fixed address, so a table of strings holds
-# their addresses as they are.
-awk '$1 ~ /^\.(rodata|data)/ { print $2, $3, $4 }' "$work/sections" | while read -r address offset size; do
-    od -An -v -tx8 -w8 -j $((0x$offset)) -N $((0x$size / 8 * 8)) "$elf" | awk -v a="$address" '{ print a, NR - 1, $1 }'
-done >"$work/words"
+size_tables gcc-nm objdump "$elf" "rodata|data" "$@"
 
 echo "== release size report"
 printf '  %-34s %8d bytes\n' "packed (build/missing-mesh)" "$packed_bytes"

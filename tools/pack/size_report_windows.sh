@@ -47,15 +47,7 @@ END {
     for (s = 1; s <= n; s++) if (have && last < ends[s] && (end == "" || ends[s] < end)) end = ends[s]
     if (have && end != "") printf("%s %x %s %s\n", last_text, end - last, last_type, last_name)
 }' >"$work/data"
-for object in "$@"; do
-    module=${object#*/src/}
-    x86_64-w64-mingw32-gcc-nm --defined-only "$object" 2>/dev/null |
-        awk -v m="${module%.o}" 'NF == 3 && $2 ~ /^[rRdD]$/ { print m, $3 }'
-done >"$work/public"
-"$objdump" -d -l --no-show-raw-insn "$full" >"$work/code"
-awk '$1 ~ /^\.(rdata|data)/ { print $2, $3, $4 }' "$work/sections" | while read -r address offset size; do
-    od -An -v -tx8 -w8 -j $((0x$offset)) -N $((0x$size / 8 * 8)) "$raw" | awk -v a="$address" '{ print a, NR - 1, $1 }'
-done >"$work/words"
+size_tables x86_64-w64-mingw32-gcc-nm "$objdump" "$raw" "rdata|data" "$@"
 
 echo "== windows release size report"
 printf '  %-34s %8d bytes\n' "packed (build/missing-mesh.exe)" "$packed_bytes"
