@@ -18,6 +18,9 @@
 #define NARRATOR_FACE_MOVING_M_S 0.4f   /* faster than this, they face the way they go */
 #define NARRATOR_DEG_TO_RAD (MM_PI / 180.0f)
 #define NARRATOR_TURN_WINDOW_S 1.2f     /* the heading looks this far back and ahead */
+#define NARRATOR_LOOK_RAD 0.9f          /* looking round: this far either way of the key's yaw, */
+#define NARRATOR_LOOK_RAD_S 0.5f        /* slowly */
+#define NARRATOR_BRAVING_PITCH_RAD 0.33f /* bent into the blizzard's wind */
 
 vec3 stage_curve_point(vec3 p0, vec3 m0, vec3 p1, vec3 m1, float u, float span)
 {
@@ -127,6 +130,9 @@ static const figure_pose narrator_poses[] = {
     [STORY_POSE_STEPPING] = {.arm_spread = 0.5f, .leg_swing = 0.55f},
     [STORY_POSE_TUMBLING] = {.arm_spread = 1.6f, .leg_spread = 0.5f},
     [STORY_POSE_LYING] = {.arm_spread = 1.3f, .leg_spread = 0.3f},
+    [STORY_POSE_SITTING] = {.arm_spread = 0.35f, .arm_lift = -0.55f, .leg_spread = 0.2f, .leg_lift = 1.45f},
+    [STORY_POSE_LOOKING] = {.arm_spread = 0.12f},
+    [STORY_POSE_BRAVING] = {.arm_spread = 0.25f, .arm_lift = 0.5f},
 };
 static const figure_pose narrator_beats[] = {
     [STORY_POSE_JUMPING] = {.arm_spread = 0.12f, .leg_swing = 0.15f},
@@ -134,6 +140,7 @@ static const figure_pose narrator_beats[] = {
     [STORY_POSE_FALLING] = {.arm_spread = 0.12f, .leg_swing = 0.15f},
     [STORY_POSE_WALKING] = {.arm_swing = NARRATOR_ARM_SWING_RAD, .leg_swing = NARRATOR_STRIDE_RAD},
     [STORY_POSE_TUMBLING] = {.arm_spread = 0.5f, .arm_swing = 0.4f, .leg_spread = 0.3f, .leg_swing = 0.4f},
+    [STORY_POSE_BRAVING] = {.arm_swing = 0.15f, .leg_swing = NARRATOR_STRIDE_RAD},
 };
 
 /* The figure's limbs for a pose at film time t: every field of the
@@ -157,7 +164,8 @@ stage_narrator stage_narrator_at(float seconds)
 {
     narrator_run run = narrator_run_at(seconds);
     story_pose pose = story_narrator_keys[run.key].pose;
-    stage_narrator n = {.shown = pose != STORY_POSE_HIDDEN, .walking = pose == STORY_POSE_WALKING,
+    stage_narrator n = {.shown = pose != STORY_POSE_HIDDEN,
+                        .walking = pose == STORY_POSE_WALKING || pose == STORY_POSE_BRAVING,
                         .pose = narrator_figure(pose, seconds)};
     /* Out of the plane's door (no camera rides along: the prologue's
      * shots fly with the plane). */
@@ -179,6 +187,13 @@ stage_narrator stage_narrator_at(float seconds)
     float pitch = 0;
     float pelvis = FIGURE_LEG_M;
     switch (pose) {
+    case STORY_POSE_LOOKING:
+        yaw += NARRATOR_LOOK_RAD * sinf(seconds * NARRATOR_LOOK_RAD_S);
+        pelvis = 0;
+        break;
+    case STORY_POSE_BRAVING:
+        pitch = NARRATOR_BRAVING_PITCH_RAD;
+        /* fall through */
     case STORY_POSE_STANDING:
     case STORY_POSE_WALKING:
     case STORY_POSE_STEPPING:
@@ -203,12 +218,13 @@ stage_narrator stage_narrator_at(float seconds)
     if (pelvis == 0) {
         /* On their feet: the lower sole on the ground under it, not under
          * the pelvis, on a slope (a boot's toe or heel sinks a little into
-         * the snow). */
+         * the snow), bent forward or not. */
         figure_skeleton bones = figure_skeleton_of(&n.pose);
-        vec3 sole = bones.sole[bones.sole[1].y < bones.sole[0].y];
-        float c = cosf(yaw), s = sinf(yaw);
+        mat4 turned = mat4_placement(vec3_make(path.x, 0, path.z), yaw, pitch, 1);
+        vec3 soles[2] = {mat4_transform_point(&turned, bones.sole[0]), mat4_transform_point(&turned, bones.sole[1])};
+        vec3 sole = soles[soles[1].y < soles[0].y];
         pelvis = -sole.y;
-        base = stage_floor_height(path.x + sole.x * c + sole.z * s, path.z - sole.x * s + sole.z * c) + path.y;
+        base = stage_floor_height(sole.x, sole.z) + path.y;
     }
     n.placement = mat4_placement(vec3_make(path.x, base + pelvis, path.z), yaw, pitch, 1);
     vec3 carried = narrator_curve_at(&run, seconds, airborne ? NARRATOR_OVER_SEA : NARRATOR_CARRIER_ON_FOOT);

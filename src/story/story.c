@@ -61,22 +61,27 @@ const story_camera_key story_camera_keys[] = {
     {11.5f, 0, {-7, 2, -8}, {5, -2, 12}},
     {12.25f, 0, {2, 6, -6}, {0, -3, 3}},
     {13, 0, {2, 5, -5}, {0, -1, 2}},
-    /* wilderness: up from the snow, alone, looking round */
-    {13, STORY_CUT | STORY_FADE_WHITE, {64, 2.0f, 17}, {78, 1.2f, 2}},
-    {16, 0, {65, 1.8f, 19}, {96, 8, -22}},
-    {19, 0, {66, 1.8f, 20}, {80, 4, -10}},
-    /* journey: behind the walker, across the frozen pond, past the stone
-     * and the bushes. The first mishap: a slip on the ice at bar 22.5,
-     * cut to from the side; then behind them again. (The second, the
-     * blizzard, is in story_events.) */
-    {19, FOLLOW | STORY_FADE_BLACK, {1.5f, 0.4f, -6.5f}, {-0.5f, 0.1f, 8}},
-    {22.5f, 0, {1.2f, 0.4f, -6}, {0, 0.1f, 8}},
+    /* wilderness: come to, alone, in the snow: looking down on them
+     * lying where they fell, the camera rising; low before them as they
+     * sit up; far behind as they stand and look round an empty land */
+    {13, STORY_CUT | STORY_FADE_WHITE, {101.5f, 5, -36.5f}, {100, 0.2f, -40.5f}},
+    {15, 0, {102.5f, 8, -35}, {100, 0.2f, -41}},
+    {15, STORY_CUT, {102.8f, 0.9f, -35.5f}, {99.5f, 0.6f, -41}},
+    {16.5f, 0, {103, 1.0f, -35.2f}, {99.5f, 0.6f, -41}},
+    {16.5f, STORY_CUT, {104, 2.2f, -29}, {97, 1.5f, -54}},
+    {19, 0, {104.5f, 2.6f, -27.5f}, {97, 1.8f, -54}},
+    /* journey: bent into a blizzard, the footprints behind them: from
+     * beside and ahead; the first mishap, a slip on the ice at bar 22.5,
+     * cut to from the side; beside them, the trail behind; from ahead
+     * as they come to the clearing (the blizzard is in story_events) */
+    {19, FOLLOW | STORY_FADE_BLACK, {3.5f, 0.5f, 3}, {0, 0.1f, -1}},
+    {22.5f, 0, {3.2f, 0.5f, 2.6f}, {0, 0.1f, -1}},
     {22.5f, STORY_CUT, {33, 1.0f, 20}, {37.6f, 0.3f, 14.6f}},
     {24.5f, 0, {33.5f, 1.2f, 20.5f}, {38, 0.5f, 14.2f}},
-    {24.5f, STORY_CUT, {36, 2.2f, 2}, {46, 1.5f, 14}},
-    {30, 0, {50, 2.2f, 4}, {60, 1.5f, 17}},
-    {30, FOLLOW, {1.2f, 0.4f, -6.5f}, {0, 0.1f, 8}},
-    {34, 0, {1.5f, 0.5f, -7}, {0, 0.1f, 8}},
+    {24.5f, FOLLOW, {-5.5f, 1.3f, -2.5f}, {0, -0.2f, 0.5f}},
+    {30, 0, {-5.2f, 1.4f, -2.8f}, {0, -0.2f, 0.5f}},
+    {30, FOLLOW, {2.5f, 0.9f, 4.5f}, {0, 0, -1}},
+    {34, 0, {2.2f, 0.9f, 4.8f}, {0, 0, -1}},
     /* missing-mesh: the placeholder where the chalet should be, the
      * narrator before it */
     {34, STORY_CUT, {75, 1.7f, 19}, {84, 2.5f, -4}},
@@ -122,15 +127,19 @@ const story_narrator_key story_narrator_keys[] = {
     {10, 0, STORY_POSE_HANGING, {72, 36, -135}, 0},
     {12, 0, STORY_POSE_FALLING, {104, 26, -62}, 0},
     {13, 0, STORY_POSE_FALLING, {86, 0, -20}, 0},
-    /* wilderness: standing in the snow by the clearing */
-    {13, STORY_CUT, STORY_POSE_STANDING, {72, 0, 10}, 140},
-    /* journey: round the pond, slipping on the ice, on through the snow */
-    {19, STORY_CUT, STORY_POSE_WALKING, {19, 0, 4}, 60},
+    /* wilderness: lying where they fell, sitting up, standing to look
+     * round */
+    {13, STORY_CUT, STORY_POSE_LYING, {100, 0, -40}, 200},
+    {15, STORY_CUT, STORY_POSE_SITTING, {100, -0.8f, -40}, 30},
+    {16.5f, STORY_CUT, STORY_POSE_LOOKING, {100, 0, -40}, 200},
+    /* journey: round the pond bent into the blizzard, slipping on the
+     * ice, on through the snow */
+    {19, STORY_CUT, STORY_POSE_BRAVING, {19, 0, 4}, 60},
     {22.5f, 0, STORY_POSE_SLIPPING, {37.3f, 0, 14.6f}, 150},
-    {24.5f, 0, STORY_POSE_WALKING, {38, 0, 14}, 110},
-    {26, 0, STORY_POSE_WALKING, {45, 0, 11}, 100},
-    {30, 0, STORY_POSE_WALKING, {63, 0, 18}, 80},
-    {34, 0, STORY_POSE_WALKING, {76, 0, 16}, 110},
+    {24.5f, 0, STORY_POSE_BRAVING, {38, 0, 14}, 110},
+    {26, 0, STORY_POSE_BRAVING, {45, 0, 11}, 100},
+    {30, 0, STORY_POSE_BRAVING, {63, 0, 18}, 80},
+    {34, 0, STORY_POSE_BRAVING, {76, 0, 16}, 110},
     /* missing-mesh: before the placeholder */
     {34, STORY_CUT, STORY_POSE_STANDING, {79, 0, 11}, 160},
     /* memory: along the shore to the marked spot, and in */
@@ -150,11 +159,11 @@ const story_narrator_key story_narrator_keys[] = {
 const int story_narrator_key_count = sizeof story_narrator_keys / sizeof story_narrator_keys[0];
 
 const story_event story_events[] = {
-    /* The journey's mishap: a blizzard catches the narrator on the way
-     * round the pond (the camera keys stay on the path; the snow, the
+    /* The journey's mishap: a blizzard blows up as they set out and
+     * dies down only as the missing mesh comes into sight (the snow, the
      * wind, the flag and a whiteout fog tell it). */
-    {26, STORY_EVENT_BLIZZARD, 1},
-    {30, STORY_EVENT_BLIZZARD, 0},
+    {19, STORY_EVENT_BLIZZARD, 1},
+    {34, STORY_EVENT_BLIZZARD, 0},
 };
 
 const int story_event_count = sizeof story_events / sizeof story_events[0];

@@ -118,6 +118,10 @@ typedef enum story_pose {
     STORY_POSE_STEPPING,    /* one foot into the hole */
     STORY_POSE_TUMBLING,    /* turning over and over through the memory */
     STORY_POSE_LYING,       /* on the back, arms out */
+    STORY_POSE_SITTING,     /* sat up in the snow, propped on the hands (the key's
+                             * height brings the pelvis down to it) */
+    STORY_POSE_LOOKING,     /* standing, turning to look round */
+    STORY_POSE_BRAVING,     /* a stride bent into the wind, footprints behind */
 } story_pose;
 
 typedef struct story_narrator_key {

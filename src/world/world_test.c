@@ -82,15 +82,27 @@ static void snow_and_flag_take_part_in_the_comparison(void **state)
 
 static void blizzard_blows_up_and_dies_down_on_its_bars(void **state)
 {
+    /* The story's first blizzard: the bar it blows up on and the bar it
+     * dies down on. */
+    float up = -1, down = -1;
+    for (int i = 0; i < story_event_count; i++) {
+        if (story_events[i].kind != STORY_EVENT_BLIZZARD)
+            continue;
+        if (story_events[i].value && up < 0)
+            up = story_events[i].bar;
+        else if (!story_events[i].value && up >= 0 && down < 0)
+            down = story_events[i].bar;
+    }
+    assert_true(up >= 1 && down > up + 2);
     static film_world world;
-    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(25) * 1e6));
+    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(up - 1) * 1e6));
     float calm = world.blizzard;
     int calm_flakes = world.snow.active;
-    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(28) * 1e6));
+    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(up + 2) * 1e6));
     assert_true(calm == 0);
     assert_true(world.blizzard == 1);
     assert_true(world.snow.active > calm_flakes * 2);
-    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(33) * 1e6));
+    film_world_advance(&world, (int64_t)(STORY_BAR_SECONDS(down + 2) * 1e6));
     assert_true(world.blizzard == 0);
     assert_int_equal(world.snow.active, calm_flakes);
 }
