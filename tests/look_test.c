@@ -2,7 +2,9 @@
  * out (spread of brightness, colour, few clipped pixels), the winter light
  * must read (sky, sunlit snow and shadowed snow of distinct hue, the
  * shadows bluer), and the flight must show the mountains' rock. The shots
- * come from the story's camera table, so a new shot is checked too. */
+ * come from the story's camera table, so a new shot is checked too. The
+ * blizzard is the one whiteout: it covers the journey from end to end,
+ * and the wilderness before it is clear. */
 #include "test_util.h"
 
 #include <math.h>
@@ -11,12 +13,16 @@
 
 #define LOOK_SIZE "640x360"
 #define LOOK_MAX_SHOTS 32
+#define LOOK_WEATHER_POINTS 5           /* stills across each of the two beats */
+#define LOOK_MAX_STILLS (LOOK_MAX_SHOTS + 2 * LOOK_WEATHER_POINTS)
+#define LOOK_WHITEOUT_PALE_SHARE 0.85   /* of the upper half: no land, no sky, only driven snow */
 
 static test_run run;
 
 typedef struct look_shot {
     double seconds;
     story_beat_id beat;
+    bool blizzard;      /* a whiteout: not held to the guards of the light */
 } look_shot;
 
 static bool look_in_blizzard(double bar)
@@ -30,7 +36,8 @@ static bool look_in_blizzard(double bar)
 
 /* The middle of every shot (a run of camera keys from one cut to the
  * next) from the prologue to the memory beat; a shot the blizzard covers
- * in part is split at the blizzard's edges and the parts in it left out. */
+ * in part is split at the blizzard's edges, and the parts in it marked;
+ * then points across the wilderness and the journey. */
 static int look_outdoor_shots(look_shot *shots)
 {
     double edges[LOOK_MAX_SHOTS * 2];
@@ -51,10 +58,24 @@ static int look_outdoor_shots(look_shot *shots)
     int count = 0;
     for (int i = 0; i + 1 < edge_count; i++) {
         double middle = 0.5 * (edges[i] + edges[i + 1]);
-        if (edges[i + 1] - edges[i] < 0.25 || middle >= story_beats[BEAT_FALL].start_bar || look_in_blizzard(middle))
+        if (edges[i + 1] - edges[i] < 0.25 || middle >= story_beats[BEAT_FALL].start_bar)
             continue;
         double seconds = STORY_BAR_SECONDS(middle);
-        shots[count++] = (look_shot){seconds, story_beat_at((float)seconds)};
+        shots[count++] = (look_shot){seconds, story_beat_at((float)seconds), look_in_blizzard(middle)};
+    }
+    return count;
+}
+
+static int look_weather_points(look_shot *points)
+{
+    const story_beat_id beats[2] = {BEAT_WILDERNESS, BEAT_JOURNEY};
+    int count = 0;
+    for (int b = 0; b < 2; b++) {
+        double start = story_beat_start_seconds(beats[b]), end = story_beat_end_seconds(beats[b]);
+        for (int i = 0; i < LOOK_WEATHER_POINTS; i++) {
+            double seconds = start + (end - start) * (0.1 + 0.8 * i / (LOOK_WEATHER_POINTS - 1));
+            points[count++] = (look_shot){seconds, beats[b], false};
+        }
     }
     return count;
 }
@@ -67,7 +88,7 @@ static double look_luma(const uint8_t *p)
 /* Renders the stills of all shots, two at a time. */
 static void look_render(const look_shot *shots, int count)
 {
-    double seconds[LOOK_MAX_SHOTS];
+    double seconds[LOOK_MAX_STILLS];
     for (int i = 0; i < count; i++)
         seconds[i] = shots[i].seconds;
     test_render_stills(&run, LOOK_SIZE, "look", seconds, count);
@@ -88,19 +109,21 @@ static void look_remove(int count)
     test_remove_stills("look", count);
 }
 
-static look_shot shots[LOOK_MAX_SHOTS];
-static int shot_count;
+/* The shots' stills first, then the weather's points. */
+static look_shot shots[LOOK_MAX_STILLS];
+static int shot_count, weather_count;
 
 static int look_setup(void **state)
 {
     shot_count = look_outdoor_shots(shots);
-    look_render(shots, shot_count);
+    weather_count = look_weather_points(shots + shot_count);
+    look_render(shots, shot_count + weather_count);
     return 0;
 }
 
 static int look_teardown(void **state)
 {
-    look_remove(shot_count);
+    look_remove(shot_count + weather_count);
     return 0;
 }
 
@@ -119,6 +142,8 @@ static void outdoor_stills_are_not_washed_out(void **state)
 {
     int failures = 0;
     for (int s = 0; s < shot_count; s++) {
+        if (shots[s].blizzard)
+            continue;
         test_image image = look_load(s);
         double n = (double)image.width * image.height;
         double luma = 0, luma2 = 0, rg = 0, rg2 = 0, yb = 0, yb2 = 0, clipped = 0;
@@ -175,7 +200,7 @@ static void outdoor_light_has_warm_sun_and_blue_shadows(void **state)
     int checked = 0, failures = 0;
     for (int s = 0; s < shot_count; s++) {
         story_setting setting = story_beats[shots[s].beat].setting;
-        if (setting != STORY_OUTDOOR && setting != STORY_ARRIVAL)
+        if ((setting != STORY_OUTDOOR && setting != STORY_ARRIVAL) || shots[s].blizzard)
             continue;
         test_image image = look_load(s);
         int histogram[256] = {0}, snow = 0, top = image.height / 2, bottom = image.height * 3 / 4;
@@ -242,6 +267,39 @@ static void flight_shows_rock_faces(void **state)
     assert_true(checked >= 1);
 }
 
+/* The share of the upper half that is pale and grey: a whiteout leaves
+ * no dark mountain, no blue sky, no sunlit rock there. */
+static double look_pale_share(int i)
+{
+    test_image image = look_load(i);
+    int pale = 0;
+    for (int y = 0; y < image.height / 2; y++)
+        for (int x = 0; x < image.width; x++) {
+            const uint8_t *p = test_pixel(&image, x, y);
+            int hi = p[0] > p[1] ? p[0] : p[1], lo = p[0] < p[1] ? p[0] : p[1];
+            hi = hi > p[2] ? hi : p[2];
+            lo = lo < p[2] ? lo : p[2];
+            pale += look_luma(p) > 170 && hi - lo < 40;
+        }
+    stbi_image_free(image.rgba);
+    return pale / (image.width * image.height / 2.0);
+}
+
+/* Any still of the journey is in the blizzard; no still of the
+ * wilderness is (a viewer told the two apart by the weather alone). */
+static void the_blizzard_covers_the_journey_and_not_the_wilderness(void **state)
+{
+    int failures = 0;
+    for (int s = shot_count; s < shot_count + weather_count; s++) {
+        double pale = look_pale_share(s);
+        bool whiteout = pale >= LOOK_WHITEOUT_PALE_SHARE;
+        print_message("# %6.2f s %-12s upper half %.0f %% pale: %s\n", shots[s].seconds, story_beats[shots[s].beat].id,
+                      100 * pale, whiteout ? "a whiteout" : "clear");
+        failures += whiteout != (shots[s].beat == BEAT_JOURNEY);
+    }
+    assert_int_equal(failures, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -249,6 +307,7 @@ int main(void)
         cmocka_unit_test(outdoor_stills_are_not_washed_out),
         cmocka_unit_test(outdoor_light_has_warm_sun_and_blue_shadows),
         cmocka_unit_test(flight_shows_rock_faces),
+        cmocka_unit_test(the_blizzard_covers_the_journey_and_not_the_wilderness),
     };
     return cmocka_run_group_tests(tests, look_setup, look_teardown);
 }

@@ -61,15 +61,15 @@ const story_camera_key story_camera_keys[] = {
     {11.5f, 0, {-7, 2, -8}, {5, -2, 12}},
     {12.25f, 0, {2, 6, -6}, {0, -3, 3}},
     {13, 0, {2, 5, -5}, {0, -1, 2}},
-    /* wilderness: come to, alone, in the snow: looking down on them
-     * lying where they fell, the camera rising; low before them as they
+    /* wilderness: come to, alone, in the snow: over them lying where
+     * they fell, the camera rising to the empty land; low before them as they
      * sit up; far behind as they stand and look round an empty land */
-    {13, STORY_CUT | STORY_FADE_WHITE, {101.5f, 5, -36.5f}, {100, 0.2f, -40.5f}},
-    {15, 0, {102.5f, 8, -35}, {100, 0.2f, -41}},
-    {15, STORY_CUT, {102.8f, 0.9f, -35.5f}, {99.5f, 0.6f, -41}},
-    {16.5f, 0, {103, 1.0f, -35.2f}, {99.5f, 0.6f, -41}},
-    {16.5f, STORY_CUT, {104, 2.2f, -29}, {97, 1.5f, -54}},
-    {19, 0, {104.5f, 2.6f, -27.5f}, {97, 1.8f, -54}},
+    {13, STORY_CUT | STORY_FADE_WHITE, {93.4f, 1.5f, -36}, {103.3f, 0.6f, -42}},
+    {14, 0, {93.6f, 1.6f, -36.2f}, {103.3f, 0.6f, -42}},
+    {14, STORY_CUT, {96.3f, 0.9f, -37.8f}, {101, 0.6f, -40.6f}},
+    {16.5f, 0, {96, 1.0f, -37.6f}, {101, 0.6f, -40.6f}},
+    {16.5f, STORY_CUT, {90, 2.2f, -34}, {124.6f, 1.5f, -55}},
+    {19, 0, {89.5f, 2.5f, -33}, {124.6f, 1.8f, -55}},
     /* journey: bent into a blizzard, the footprints behind them: from
      * beside and ahead; the first mishap, a slip on the ice at bar 22.5,
      * cut to from the side; beside them, the trail behind; from ahead
@@ -129,9 +129,9 @@ const story_narrator_key story_narrator_keys[] = {
     {13, 0, STORY_POSE_FALLING, {86, 0, -20}, 0},
     /* wilderness: lying where they fell, sitting up, standing to look
      * round */
-    {13, STORY_CUT, STORY_POSE_LYING, {100, 0, -40}, 200},
-    {15, STORY_CUT, STORY_POSE_SITTING, {100, -0.8f, -40}, 30},
-    {16.5f, STORY_CUT, STORY_POSE_LOOKING, {100, 0, -40}, 200},
+    {13, STORY_CUT, STORY_POSE_LYING, {100, 0, -40}, 120},
+    {14, STORY_CUT, STORY_POSE_SITTING, {100, -0.8f, -40}, 300},
+    {16.5f, STORY_CUT, STORY_POSE_LOOKING, {100, 0, -40}, 120},
     /* journey: round the pond bent into the blizzard, slipping on the
      * ice, on through the snow */
     {19, STORY_CUT, STORY_POSE_BRAVING, {19, 0, 4}, 60},
