@@ -1,6 +1,7 @@
 /* The caption a viewer reads: in stills of the dev build, in English and in
  * Czech (--lang cs), the caption region shows exactly the beat's line in
- * that language, not another beat's and not the other language's.
+ * that language, not another beat's and not the other language's; and its
+ * letters are ringed with dark, so they read on bright snow too.
  *
  * What is expected is drawn here from the font's own glyph bitmaps (font.h)
  * at the caption scale (text.h), with no GL: each candidate line is slid
@@ -24,6 +25,8 @@
 #define WHITE_MIN 230           /* the caption's ink is white at full opacity */
 #define MATCH_MIN 0.8           /* the right line at its place scores near 1 */
 #define MARGIN_MIN 0.25         /* and clearly above any other line */
+#define RIM_MAX_LUMA 110        /* the paper touching a letter is this dark, */
+#define RIM_MIN_SHARE 0.9       /* nearly everywhere round it */
 
 static const char *const language_codes[NARRATION_LANGUAGE_COUNT] = {"en", "cs"};
 static const char *const language_names[NARRATION_LANGUAGE_COUNT] = {"English", "Czech"};
@@ -72,8 +75,9 @@ static bool on_white(const uint8_t *white, int x, int y)
 }
 
 /* The best place of the line in the picture's lower half: the share of its
- * ink on white minus the share of its paper on white. */
-static double line_mask_match(const line_mask *mask, const uint8_t *white)
+ * ink on white minus the share of its paper on white; where it is, in
+ * *at_x, *at_y. */
+static double line_mask_match_at(const line_mask *mask, const uint8_t *white, int *at_x, int *at_y)
 {
     if (!mask->ink_count)
         return 0;
@@ -93,9 +97,16 @@ static double line_mask_match(const line_mask *mask, const uint8_t *white)
             for (int i = mask->ink_count; i < mask->count; i++)
                 paper += on_white(white, mask->samples[i].x + ox, mask->samples[i].y + oy);
             double score = ink_share - (paper_count ? (double)paper / paper_count : 0);
-            best = score > best ? score : best;
+            if (score > best)
+                best = score, *at_x = ox, *at_y = oy;
         }
     return best;
+}
+
+static double line_mask_match(const line_mask *mask, const uint8_t *white)
+{
+    int x, y;
+    return line_mask_match_at(mask, white, &x, &y);
 }
 
 typedef struct shot {
@@ -233,10 +244,60 @@ static void each_beat_shows_its_own_caption_in_its_language(void **state)
     }
 }
 
+/* Round every letter of the line at its place: the paper a font pixel
+ * left, right, above or below an ink pixel. The share of it that is dark. */
+static double rim_dark_share(const line_mask *mask, const char *path, int ox, int oy)
+{
+    static uint8_t ink[HEIGHT][WIDTH];
+    memset(ink, 0, sizeof ink);
+    for (int i = 0; i < mask->ink_count; i++) {
+        int x = mask->samples[i].x + ox, y = mask->samples[i].y + oy;
+        if (x >= 0 && x < WIDTH && y >= 0 && y < HEIGHT)
+            ink[y][x] = 1;
+    }
+    test_image image = test_load_png(path);
+    assert_non_null(image.rgba);
+    int scale = text_caption_scale(HEIGHT), rim = 0, dark = 0;
+    const int steps[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+    for (int i = 0; i < mask->ink_count; i++)
+        for (int k = 0; k < 4; k++) {
+            int x = mask->samples[i].x + ox + steps[k][0] * scale, y = mask->samples[i].y + oy + steps[k][1] * scale;
+            if (x < 0 || x >= WIDTH || y < 0 || y >= HEIGHT || ink[y][x])
+                continue;
+            const uint8_t *p = test_pixel(&image, x, y);
+            rim++;
+            dark += 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2] < RIM_MAX_LUMA;
+        }
+    stbi_image_free(image.rgba);
+    return rim ? (double)dark / rim : 0;
+}
+
+static void every_caption_is_ringed_with_dark(void **state)
+{
+    make_masks();
+    int failures = 0;
+    for (int i = 0; i < shot_count; i++) {
+        const shot *s = &shots[i];
+        const line_mask *mask = &masks[s->language][s->beat];
+        if (!mask->ink_count)
+            continue;
+        uint8_t *white = white_pixels(s->path);
+        int x = 0, y = 0;
+        line_mask_match_at(mask, white, &x, &y);
+        free(white);
+        double share = rim_dark_share(mask, s->path, x, y);
+        print_message("# %-12s %6.2f s: %.0f %% of the paper round the letters is dark\n", story_beats[s->beat].id,
+                      s->seconds, 100 * share);
+        failures += share < RIM_MIN_SHARE;
+    }
+    assert_int_equal(failures, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(each_beat_shows_its_own_caption_in_its_language),
+        cmocka_unit_test(every_caption_is_ringed_with_dark),
     };
     return cmocka_run_group_tests(tests, render_shots, remove_shots);
 }

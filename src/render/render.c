@@ -581,8 +581,7 @@ void render_screen_text(const char *utf8, float x, float y, float scale, int ali
 void render_screen_text_shadowed(const char *utf8, float x, float y, float scale, int align_flags,
                                  const float ink[4], const float shadow[4], float offset, gfx_viewport view)
 {
-    text_draw(&render.text, utf8, x + offset, y + offset, scale, align_flags, shadow, view);
-    text_draw(&render.text, utf8, x, y, scale, align_flags, ink, view);
+    text_draw_ringed(&render.text, utf8, x, y, scale, align_flags, ink, shadow, offset, view);
 }
 
 static void render_rect(float x, float y, float w, float h, float r, float g, float b)

@@ -122,8 +122,8 @@ void render_screen_rect(gfx_viewport view, float x, float y, float w, float h, c
  * `scale` screen pixels per font pixel; alignment is font.h's. */
 void render_screen_text(const char *utf8, float x, float y, float scale, int align_flags, const float rgba[4],
                         gfx_viewport view);
-/* The same over a dark copy `offset` pixels down and right, which keeps
- * light text legible on snow and sky. */
+/* The same ringed with a dark rim `offset` pixels wide, which keeps
+ * light text legible on bright snow and sky. */
 void render_screen_text_shadowed(const char *utf8, float x, float y, float scale, int align_flags,
                                  const float ink[4], const float shadow[4], float offset, gfx_viewport view);
 /* The classic precalc bar, low on a black screen; fraction 0..1. */

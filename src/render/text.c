@@ -71,6 +71,15 @@ void text_draw(const text_renderer *text, const char *utf8, float x, float y, fl
     glDisable(GL_BLEND);
 }
 
+void text_draw_ringed(const text_renderer *text, const char *utf8, float x, float y, float scale, int align_flags,
+                      const float ink[4], const float ring[4], float width, gfx_viewport view)
+{
+    for (int i = 0; i < 9; i++)
+        text_draw(text, utf8, x + width * (float)(i % 3 - 1), y + width * (float)(i / 3 - 1), scale, align_flags, ring,
+                  view);
+    text_draw(text, utf8, x, y, scale, align_flags, ink, view);
+}
+
 int text_caption_scale(int viewport_height)
 {
     int scale = (viewport_height + TEXT_CAPTION_LINES_PER_SCALE / 2) / TEXT_CAPTION_LINES_PER_SCALE;

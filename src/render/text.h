@@ -34,6 +34,12 @@ void text_free(text_renderer *text);
 void text_draw(const text_renderer *text, const char *utf8, float x, float y, float scale, int align_flags,
                const float rgba[4], gfx_viewport view);
 
+/* The same in ink over a ring of another colour `width` pixels wide all
+ * round every letter: dark round white keeps a caption legible on bright
+ * snow as well as on a dark sky. */
+void text_draw_ringed(const text_renderer *text, const char *utf8, float x, float y, float scale, int align_flags,
+                      const float ink[4], const float ring[4], float width, gfx_viewport view);
+
 /* The integer scale at which captions read well on a viewport this high. */
 int text_caption_scale(int viewport_height);
 
