@@ -104,8 +104,8 @@ const story_camera_key story_camera_keys[] = {
      * and a cut to them lying on it */
     {53, STORY_CUT, {84, 36, 6}, {84, 0, -2.5f}},
     {54, 0, {84, 30, 4.5f}, {84, 0, -2.5f}},
-    {54, STORY_CUT | STORY_FADE_WHITE, {84, 2.2f, 4}, {84, 0.5f, -10}},
-    {56, 0, {84, 2.0f, 3.5f}, {84, 0.8f, -12}},
+    {54, STORY_CUT | STORY_FADE_WHITE, {84, 24, 7}, {84, 0, -3}},
+    {56, 0, {84, 10, 3}, {84, 0, -2.5f}},
     /* crash and credits are screens: the camera only waits */
     {56, STORY_CUT | STORY_GLITCH, {84, 12, 30}, {84, 1, -4}},
     {60, 0, {84, 12, 30}, {84, 1, -4}},
