@@ -94,6 +94,45 @@ static void the_narrator_is_hidden_before_the_jump_and_on_the_screens(void **sta
     assert_false(stage_narrator_at(story_beat_start_seconds(BEAT_CREDITS) + 1).shown);
 }
 
+/* Come to in the wilderness, they stay where they fell: they do not walk
+ * (no footprints), and at its end they stand, their head above the snow. */
+static void in_the_wilderness_the_narrator_comes_to_and_does_not_walk(void **state)
+{
+    float start = story_beat_start_seconds(BEAT_WILDERNESS), end = story_beat_end_seconds(BEAT_WILDERNESS);
+    stage_narrator first = stage_narrator_at(start + 0.05f);
+    for (float t = start + 0.05f; t < end; t += SAMPLE_S) {
+        stage_narrator n = stage_narrator_at(t);
+        assert_true(n.shown);
+        assert_false(n.walking);
+        float dx = n.placement.m[12] - first.placement.m[12], dz = n.placement.m[14] - first.placement.m[14];
+        assert_true(dx * dx + dz * dz < 1);
+    }
+    /* Lying at first: the figure's up is level; standing at the end. */
+    assert_true(fabsf(first.placement.m[5]) < 0.1f);
+    stage_narrator last = stage_narrator_at(end - 0.05f);
+    assert_true(last.placement.m[5] > 0.99f);
+    assert_true(last.placement.m[13] - stage_floor_height(last.placement.m[12], last.placement.m[14]) > 0.8f);
+}
+
+/* Through the journey they walk bent forward, the way they go, into the
+ * blizzard: the figure's up leans towards its front. */
+static void through_the_journey_the_narrator_walks_bent_into_the_wind(void **state)
+{
+    float start = story_beat_start_seconds(BEAT_JOURNEY), end = story_beat_end_seconds(BEAT_JOURNEY);
+    int moments = 0, bent = 0;
+    for (float t = start + 0.05f; t < end; t += SAMPLE_S) {
+        stage_narrator n = stage_narrator_at(t);
+        const float *m = n.placement.m;
+        /* The figure's up (column 1) against its level front (column 2). */
+        float front = sqrtf(m[8] * m[8] + m[10] * m[10]);
+        float lean = (m[4] * m[8] + m[6] * m[10]) / front;
+        moments++;
+        bent += n.walking && lean > sinf(0.2f);
+    }
+    print_message("# walking bent forward %d of %d moments of the journey\n", bent, moments);
+    assert_true(bent >= 0.8 * moments);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -101,6 +140,8 @@ int main(void)
         cmocka_unit_test(the_canopy_carries_the_flight_until_the_fall),
         cmocka_unit_test(after_the_impact_the_narrator_lies_on_the_two),
         cmocka_unit_test(the_narrator_is_hidden_before_the_jump_and_on_the_screens),
+        cmocka_unit_test(in_the_wilderness_the_narrator_comes_to_and_does_not_walk),
+        cmocka_unit_test(through_the_journey_the_narrator_walks_bent_into_the_wind),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }
