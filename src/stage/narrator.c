@@ -131,7 +131,7 @@ static const figure_pose narrator_poses[] = {
     [STORY_POSE_TUMBLING] = {.arm_spread = 1.6f, .leg_spread = 0.5f},
     [STORY_POSE_LYING] = {.arm_spread = 1.3f, .leg_spread = 0.3f},
     [STORY_POSE_SITTING] = {.arm_spread = 0.35f, .arm_lift = -0.55f, .leg_spread = 0.2f, .leg_lift = 1.45f},
-    [STORY_POSE_LOOKING] = {.arm_spread = 0.12f},
+    [STORY_POSE_LOOKING] = {.arm_spread = 0.3f, .arm_swing = 1.25f, .arm_lift = 1.25f},
     [STORY_POSE_BRAVING] = {.arm_spread = 0.25f, .arm_lift = 0.5f},
 };
 static const figure_pose narrator_beats[] = {
@@ -140,6 +140,7 @@ static const figure_pose narrator_beats[] = {
     [STORY_POSE_FALLING] = {.arm_spread = 0.12f, .leg_swing = 0.15f},
     [STORY_POSE_WALKING] = {.arm_swing = NARRATOR_ARM_SWING_RAD, .leg_swing = NARRATOR_STRIDE_RAD},
     [STORY_POSE_TUMBLING] = {.arm_spread = 0.5f, .arm_swing = 0.4f, .leg_spread = 0.3f, .leg_swing = 0.4f},
+    [STORY_POSE_LOOKING] = {.arm_spread = 0.25f},
     [STORY_POSE_BRAVING] = {.arm_swing = 0.15f, .leg_swing = NARRATOR_STRIDE_RAD},
 };
 

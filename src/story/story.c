@@ -67,9 +67,9 @@ const story_camera_key story_camera_keys[] = {
     {13, STORY_CUT | STORY_FADE_WHITE, {93.4f, 1.5f, -36}, {103.3f, 0.6f, -42}},
     {14, 0, {93.6f, 1.6f, -36.2f}, {103.3f, 0.6f, -42}},
     {14, STORY_CUT, {96.3f, 0.9f, -37.8f}, {101, 0.6f, -40.6f}},
-    {16.5f, 0, {96, 1.0f, -37.6f}, {101, 0.6f, -40.6f}},
-    {16.5f, STORY_CUT, {90, 2.2f, -34}, {124.6f, 1.5f, -55}},
-    {19, 0, {89.5f, 2.5f, -33}, {124.6f, 1.8f, -55}},
+    {17, 0, {96, 1.0f, -37.6f}, {101, 0.6f, -40.6f}},
+    {17, STORY_CUT, {93, 1.9f, -35.5f}, {124.6f, 1.5f, -55}},
+    {19, 0, {92, 2.3f, -34.5f}, {124.6f, 1.8f, -55}},
     /* journey: bent into a blizzard, the footprints behind them: from
      * beside and ahead; the first mishap, a slip on the ice at bar 22.5,
      * cut to from the side; beside them, the trail behind; from ahead
@@ -131,7 +131,7 @@ const story_narrator_key story_narrator_keys[] = {
      * round */
     {13, STORY_CUT, STORY_POSE_LYING, {100, 0, -40}, 120},
     {14, STORY_CUT, STORY_POSE_SITTING, {100, -0.8f, -40}, 300},
-    {16.5f, STORY_CUT, STORY_POSE_LOOKING, {100, 0, -40}, 120},
+    {17, STORY_CUT, STORY_POSE_LOOKING, {100, 0, -40}, 120},
     /* journey: round the pond bent into the blizzard, slipping on the
      * ice, on through the snow */
     {19, STORY_CUT, STORY_POSE_BRAVING, {19, 0, 4}, 60},

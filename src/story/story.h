@@ -120,7 +120,7 @@ typedef enum story_pose {
     STORY_POSE_LYING,       /* on the back, arms out */
     STORY_POSE_SITTING,     /* sat up in the snow, propped on the hands (the key's
                              * height brings the pelvis down to it) */
-    STORY_POSE_LOOKING,     /* standing, turning to look round */
+    STORY_POSE_LOOKING,     /* standing, turning to look round, an arm up and waving */
     STORY_POSE_BRAVING,     /* a stride bent into the wind, footprints behind */
 } story_pose;
 
