@@ -18,7 +18,7 @@
 #define RAIN_GLYPH_HEIGHT_M 0.6f
 
 #define BLIZZARD_EASE_S 2.5f        /* how long the weather takes to turn */
-#define BLIZZARD_WIND_M_S vec3_make(-10.0f, 0, -3.0f) /* in the walker's face: they go east */
+#define BLIZZARD_WIND_M_S vec3_make(-10.0f, 0, -3.0f) /* in the face of the walker, who goes +x */
 #define BLIZZARD_GUST_M_S 5.0f
 
 /* ------------------------------------------------------------ snow */
