@@ -61,9 +61,10 @@ const story_camera_key story_camera_keys[] = {
     {11.5f, 0, {-7, 2, -8}, {5, -2, 12}},
     {12.25f, 0, {2, 6, -6}, {0, -3, 3}},
     {13, 0, {2, 5, -5}, {0, -1, 2}},
-    /* wilderness: come to, alone, in the snow: over them lying where
-     * they fell, the camera rising to the empty land; low before them as they
-     * sit up; far behind as they stand and look round an empty land */
+    /* wilderness: come to, alone, in the snow, side-lit by the low sun:
+     * low beside them lying where they fell, the mountains beyond; low
+     * before them as they sit up; behind them as they stand, an arm up,
+     * and look round an empty land */
     {13, STORY_CUT | STORY_FADE_WHITE, {93.4f, 1.5f, -36}, {103.3f, 0.6f, -42}},
     {14, 0, {93.6f, 1.6f, -36.2f}, {103.3f, 0.6f, -42}},
     {14, STORY_CUT, {96.3f, 0.9f, -37.8f}, {101, 0.6f, -40.6f}},
@@ -101,7 +102,8 @@ const story_camera_key story_camera_keys[] = {
     {53, 0, {0, 2, -4.5f}, {0, -0.3f, 0}},
     /* segfault: high over the giant 2 lying below, whole and the right
      * way up, the narrator falling away onto it; the impact is a flash
-     * and a cut to them lying on it */
+     * and a cut to high over the whole 2 again, coming down to them
+     * lying on it */
     {53, STORY_CUT, {84, 36, 6}, {84, 0, -2.5f}},
     {54, 0, {84, 30, 4.5f}, {84, 0, -2.5f}},
     {54, STORY_CUT | STORY_FADE_WHITE, {84, 24, 7}, {84, 0, -3}},
