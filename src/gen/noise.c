@@ -272,19 +272,28 @@ static void noise_fill(const noise_desc *desc, float *out, noise_trace_fn trace,
    in the same order, so the arrays are bit for bit noise_fill's; only the
    bookkeeping is cheaper. At a depth an axis' intervals are a few runs of
    equal width (the regular power-of-two parts, then the uneven rest, then
-   a non-wrapping axis' zero-width far end), listed once per depth instead
-   of walked per block, and how a run's intervals split is worked out once
-   per run. The intro runs only this walk (for every number of axes): the
-   release has no copy of noise_fill. */
+   a non-wrapping axis' zero-width far end, or a wrapping axis' last
+   interval, whose high end is the next copy's element 0), listed once per
+   depth instead of walked per block, and how a run's intervals split is
+   worked out once per run. Blocks are taken a row along axis 0 at a time:
+   within a run of axis 0 a kind of point differs from block to block only
+   by the run's width, so where it is, its neighbours and its weights are
+   worked out once per row and run (noise_plan) and the inner loop is a
+   plain walk along the row. That is what makes 2-D and 3-D grids fast:
+   copies of the walk specialised per number of axes (one body inlined with
+   a constant axis count) ran only 1 % (3-D) to 10 % (2-D) fewer
+   instructions, for +657 packed bytes. So the intro runs this one walk for
+   every number of axes; the release has no copy of noise_fill. */
 
 /* Runs of an axis at one depth: one per level of the uneven spine, the
-   rest and the far end. */
-#define NOISE_MAX_RUNS (NOISE_MAX_OCTAVES + 2)
+   rest, and the far end or the wrapping last interval. */
+#define NOISE_MAX_RUNS (NOISE_MAX_OCTAVES + 3)
 
 typedef struct noise_run {
     int lo, count, width;  /* count intervals of `width` from lo; width 0: the far end */
     bool splits;
     noise_cut cut;
+    int above;             /* from a split point to its high neighbour */
 } noise_run;
 
 /* The runs of an axis at `depth`, as noise_interval_end walks them. */
@@ -307,60 +316,84 @@ static int noise_runs(int span, int size, int depth, noise_weights weights, nois
     }
     if (!dyadic)
         runs[count++] = (noise_run){.lo = lo, .count = 1, .width = hi - lo};
-    if (span < size && span > 0)
+    noise_run *last = &runs[count - 1];
+    if (span < size && span > 0) {
         runs[count++] = (noise_run){.lo = span, .count = 1, .width = 0};
+    } else if (span == size && last->count > 1) {
+        /* A wrapping axis' last interval ends on the next copy's element
+           0: a run of its own, so every other run's high ends are its
+           intervals' own. */
+        last->count--;
+        runs[count++] = (noise_run){.lo = span - last->width, .count = 1, .width = last->width};
+    }
     for (int i = 0; i < count; i++) {
-        runs[i].splits = runs[i].width >= 2;
-        if (runs[i].splits)
-            runs[i].cut = noise_cut_of(runs[i].width, weights);
+        noise_run *run = &runs[i];
+        run->splits = run->width >= 2;
+        if (run->splits) {
+            run->cut = noise_cut_of(run->width, weights);
+            run->above = run->lo + run->width == size ? -run->lo - run->cut.below : run->width - run->cut.below;
+        }
     }
     return count;
 }
 
-/* One interval of one axis in the block being refined. */
-typedef struct noise_span {
-    int lo, mid, high;     /* high: the next copy's element 0 on a wrapping axis' last interval */
-    const noise_cut *cut;  /* 0 when it does not split */
-} noise_span;
+/* One kind of point of a row of blocks along axis 0: midway on the axes of
+   `midway` and at the blocks' low end on the others (midway 0: a random
+   corner). In the row's first block it is at `at`; the pairs of neighbours
+   it averages, the sum of their weights and its offset's half-width are
+   the same in every block of the run, in noise_fill's order of operations. */
+typedef struct noise_plan {
+    ptrdiff_t at;
+    int pairs;
+    ptrdiff_t below[NOISE_MAX_DIMS], above[NOISE_MAX_DIMS]; /* from the point */
+    float weight_below[NOISE_MAX_DIMS], weight_above[NOISE_MAX_DIMS];
+    float weight, half_width;
+} noise_plan;
 
-static noise_span noise_span_at(const noise_run *run, int i, int size)
+/* The plan of a kind of point in the block made of interval lo[axis] of
+   run[axis] on every axis. */
+static noise_plan noise_plan_of(unsigned midway, const int *lo, const noise_run *const *run, const ptrdiff_t *stride,
+                                float range, const float *amplitude)
 {
-    int lo = run->lo + i * run->width, hi = lo + run->width;
-    if (!run->splits)
-        return (noise_span){lo, lo, hi, 0};
-    return (noise_span){lo, lo + run->cut.below, hi == size ? 0 : hi, &run->cut};
-}
-
-/* Sets the point midway on the axes of `midway` and at the block's low
-   end on the others, exactly as noise_fill does (midway 0: a random
-   corner). */
-static void noise_set_point(float *out, unsigned midway, const noise_span *span, const ptrdiff_t *stride, float range,
-                            const float *amplitude, rng_state *rng)
-{
-    ptrdiff_t at = 0;
-    for (int axis = 0; axis < NOISE_MAX_DIMS; axis++)
-        at += (midway >> axis & 1 ? span[axis].mid : span[axis].lo) * stride[axis];
-    float mean = 0.0f, half_width = range;
-    if (midway) {
-        float sum = 0.0f, weight = 0.0f;
-        int nearest = NOISE_MAX_OCTAVES;
-        for (int axis = 0; axis < NOISE_MAX_DIMS; axis++) {
-            if (!(midway >> axis & 1))
-                continue;
-            const noise_cut *cut = span[axis].cut;
-            sum += out[at + (span[axis].lo - span[axis].mid) * stride[axis]] * cut->weight_below +
-                   out[at + (span[axis].high - span[axis].mid) * stride[axis]] * cut->weight_above;
-            weight += cut->weight_below + cut->weight_above;
-            if (cut->octave < nearest)
-                nearest = cut->octave;
-        }
-        mean = sum / weight;
-        half_width = amplitude[nearest];
+    noise_plan plan = {.half_width = range};
+    int nearest = NOISE_MAX_OCTAVES;
+    for (int axis = 0; axis < NOISE_MAX_DIMS; axis++) {
+        plan.at += lo[axis] * stride[axis];
+        if (!(midway >> axis & 1))
+            continue;
+        const noise_cut *cut = &run[axis]->cut;
+        plan.at += cut->below * stride[axis];
+        plan.below[plan.pairs] = -cut->below * stride[axis];
+        plan.above[plan.pairs] = run[axis]->above * stride[axis];
+        plan.weight_below[plan.pairs] = cut->weight_below;
+        plan.weight_above[plan.pairs] = cut->weight_above;
+        plan.pairs++;
+        plan.weight += cut->weight_below + cut->weight_above;
+        if (cut->octave < nearest)
+            nearest = cut->octave;
     }
-    out[at] = mean + rng_float(rng, -half_width, half_width);
+    if (midway)
+        plan.half_width = amplitude[nearest];
+    return plan;
 }
 
-static void noise_fill_fast(const noise_desc *desc, float *out)
+/* Sets the plan's point `step` elements along the row, exactly as
+   noise_fill does. */
+static void noise_set_point(float *out, const noise_plan *plan, ptrdiff_t step, rng_state *rng)
+{
+    ptrdiff_t at = plan->at + step;
+    float mean = 0.0f;
+    if (plan->pairs) {
+        float sum = 0.0f;
+        for (int pair = 0; pair < plan->pairs; pair++)
+            sum += out[at + plan->below[pair]] * plan->weight_below[pair] +
+                   out[at + plan->above[pair]] * plan->weight_above[pair];
+        mean = sum / plan->weight;
+    }
+    out[at] = mean + rng_float(rng, -plan->half_width, plan->half_width);
+}
+
+static void noise_walk(const noise_desc *desc, float *out)
 {
     noise_grid grid;
     noise_resolve(desc, &grid);
@@ -393,27 +426,34 @@ static void noise_fill_fast(const noise_desc *desc, float *out)
            interval, so the blocks' low ends are the run starts. */
         for (int phase = depth ? 1 : 0; phase <= dims; phase++) {
             /* Every block, axis 0 fastest: run r[axis], interval i[axis]
-               of that run (every run has at least one). */
-            int r[NOISE_MAX_DIMS] = {0}, i[NOISE_MAX_DIMS] = {0};
-            noise_span span[NOISE_MAX_DIMS];
-            /* The phase's midway sets, in noise_fill's order (ascending). */
-            unsigned sets[1u << NOISE_MAX_DIMS];
-            int set_count = 0;
-            for (unsigned midway = 0; midway <= every_axis_set; midway++)
-                if (noise_bit_count(midway) == phase)
-                    sets[set_count++] = midway;
-            unsigned splitting = 0;
-            int axis = NOISE_MAX_DIMS - 1;
+               of that run (every run has at least one), a row of blocks
+               along axis 0 at a time (r[0] and i[0] stay 0). */
+            int r[NOISE_MAX_DIMS] = {0}, i[NOISE_MAX_DIMS] = {0}, lo[NOISE_MAX_DIMS];
+            const noise_run *run[NOISE_MAX_DIMS];
             for (;;) {
-                /* The spans from the axis that moved down to axis 0. */
-                for (; axis >= 0; axis--) {
-                    span[axis] = noise_span_at(&runs[axis][r[axis]], i[axis], grid.size[axis]);
-                    splitting = span[axis].cut ? splitting | 1u << axis : splitting & ~(1u << axis);
+                unsigned splitting = 0;
+                for (int axis = 1; axis < NOISE_MAX_DIMS; axis++) {
+                    run[axis] = &runs[axis][r[axis]];
+                    lo[axis] = run[axis]->lo + i[axis] * run[axis]->width;
+                    splitting |= (unsigned)run[axis]->splits << axis;
                 }
-                for (int set = 0; set < set_count; set++)
-                    if (!(sets[set] & ~splitting))
-                        noise_set_point(out, sets[set], span, grid.stride, range, amplitude, &rng);
-                for (axis = 0; axis < NOISE_MAX_DIMS; axis++) {
+                for (int row = 0; row < run_count[0]; row++) {
+                    run[0] = &runs[0][row];
+                    lo[0] = run[0]->lo;
+                    unsigned row_splitting = splitting | run[0]->splits;
+                    /* The phase's kinds of point this row's blocks split
+                       for, in noise_fill's order (ascending). */
+                    noise_plan plans[1u << NOISE_MAX_DIMS];
+                    int plan_count = 0;
+                    for (unsigned midway = 0; midway <= every_axis_set; midway++)
+                        if (noise_bit_count(midway) == phase && !(midway & ~row_splitting))
+                            plans[plan_count++] = noise_plan_of(midway, lo, run, grid.stride, range, amplitude);
+                    for (int block = 0; plan_count && block < run[0]->count; block++)
+                        for (int plan = 0; plan < plan_count; plan++)
+                            noise_set_point(out, &plans[plan], (ptrdiff_t)block * run[0]->width, &rng);
+                }
+                int axis = 1;
+                for (; axis < NOISE_MAX_DIMS; axis++) {
                     if (++i[axis] < runs[axis][r[axis]].count)
                         break;
                     i[axis] = 0;
@@ -432,7 +472,7 @@ static void noise_fill_fast(const noise_desc *desc, float *out)
 
 void noise_generate(const noise_desc *desc, float *out)
 {
-    noise_fill_fast(desc, out);
+    noise_walk(desc, out);
 }
 
 #if MM_DEV

@@ -197,6 +197,39 @@ static void noise_fast_walk_matches_the_general_one_bit_for_bit(void **state)
     }
 }
 
+/* The same check on the grids the intro fills (the rock texture's wrapping
+   64^3, the stone's 32^3, the flag's 128x64, a 1024^2 heightmap, a bush's
+   joints) and on shapes whose axes of one element sit between longer ones
+   or whose dims is set below the count of sizes given. */
+static void noise_fast_walk_matches_the_general_one_on_the_intros_grids(void **state)
+{
+    static const noise_desc descs[] = {
+        { .size = { 64, 64, 64 }, .wrap = { true, true, true }, .smoothing = 1.7f, .seed = 11 },
+        { .dims = 3, .size = { 32, 32, 32 }, .seed = 12 },
+        { .size = { 128, 64 }, .wrap = { true, false }, .seed = 13 },
+        { .dims = 2, .size = { 1024, 1024 }, .smoothing = 2.4f, .seed = 14 },
+        { .dims = 2, .size = { 513, 513 }, .smoothing = 1.4f, .range = 6.0f, .seed = 15 },
+        { .dims = 1, .size = { 24 }, .seed = 16 },
+        { .size = { 33, 1, 17 }, .wrap = { true, false, true }, .seed = 17 },
+        { .size = { 1, 65, 1, 9 }, .wrap = { false, true, false, true }, .seed = 18 },
+        { .dims = 2, .size = { 40, 24, 7 }, .seed = 19 },
+        { .size = { 2, 1025 }, .wrap = { true, true }, .seed = 20 },
+    };
+    for (size_t d = 0; d < sizeof descs / sizeof descs[0]; d++) {
+        size_t count = noise_count(&descs[d]);
+        float *fast = malloc(count * sizeof *fast), *general = malloc(count * sizeof *general);
+        assert_non_null(fast);
+        assert_non_null(general);
+        noise_generate(&descs[d], fast);
+        noise_generate_nd(&descs[d], general);
+        if (memcmp(fast, general, count * sizeof *fast) != 0)
+            fail_msg("grid %zu (%dx%dx%dx%d) differs", d, descs[d].size[0], descs[d].size[1], descs[d].size[2],
+                     descs[d].size[3]);
+        free(fast);
+        free(general);
+    }
+}
+
 /* Mean |difference| across the x edge (last column to first) divided by
    the mean |difference| between x neighbours inside, over many seeds. */
 static double edge_to_inner_ratio(int width, int height, bool wrap)
@@ -468,6 +501,7 @@ int main(void)
         cmocka_unit_test(noise_fills_every_1d_size_from_1_to_70),
         cmocka_unit_test(noise_fills_odd_shapes_in_2d_3d_and_4d),
         cmocka_unit_test(noise_fast_walk_matches_the_general_one_bit_for_bit),
+        cmocka_unit_test(noise_fast_walk_matches_the_general_one_on_the_intros_grids),
         cmocka_unit_test(noise_tiles_seamlessly),
         cmocka_unit_test(noise_larger_smoothing_is_smoother),
         cmocka_unit_test(noise_range_scales_the_values),
