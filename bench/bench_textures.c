@@ -33,8 +33,7 @@ int main(void)
             texture_generate(desc, texels, scratch);
             double t1 = bench_seconds_now();
             const int *s = desc->noise.size;
-            GLuint texture = desc->noise.dims == 3 ? gfx_texture_3d(s[0], s[1], s[2], texels)
-                                                   : gfx_texture_2d(s[0], s[1], texels);
+            GLuint texture = gfx_texture_3d(s[0], s[1], desc->noise.dims == 3 ? s[2] : 1, texels);
             glFinish();
             double t2 = bench_seconds_now();
             glDeleteTextures(1, &texture);

@@ -353,9 +353,9 @@ typedef struct noise_plan {
 /* The plan of a kind of point in the block made of interval lo[axis] of
    run[axis] on every axis. */
 static noise_plan noise_plan_of(unsigned midway, const int *lo, const noise_run *const *run, const ptrdiff_t *stride,
-                                float range, const float *amplitude)
+                                const float *amplitude)
 {
-    noise_plan plan = {.half_width = range};
+    noise_plan plan = {0};
     int nearest = NOISE_MAX_OCTAVES;
     for (int axis = 0; axis < NOISE_MAX_DIMS; axis++) {
         plan.at += lo[axis] * stride[axis];
@@ -372,8 +372,10 @@ static noise_plan noise_plan_of(unsigned midway, const int *lo, const noise_run 
         if (cut->octave < nearest)
             nearest = cut->octave;
     }
-    if (midway)
-        plan.half_width = amplitude[nearest];
+    plan.half_width = amplitude[nearest];
+    /* A corner's mean is then 0 / 1, the 0 noise_fill gives it. */
+    if (!midway)
+        plan.weight = 1.0f;
     return plan;
 }
 
@@ -382,15 +384,11 @@ static noise_plan noise_plan_of(unsigned midway, const int *lo, const noise_run 
 static void noise_set_point(float *out, const noise_plan *plan, ptrdiff_t step, rng_state *rng)
 {
     ptrdiff_t at = plan->at + step;
-    float mean = 0.0f;
-    if (plan->pairs) {
-        float sum = 0.0f;
-        for (int pair = 0; pair < plan->pairs; pair++)
-            sum += out[at + plan->below[pair]] * plan->weight_below[pair] +
-                   out[at + plan->above[pair]] * plan->weight_above[pair];
-        mean = sum / plan->weight;
-    }
-    out[at] = mean + rng_float(rng, -plan->half_width, plan->half_width);
+    float sum = 0.0f;
+    for (int pair = 0; pair < plan->pairs; pair++)
+        sum += out[at + plan->below[pair]] * plan->weight_below[pair] +
+               out[at + plan->above[pair]] * plan->weight_above[pair];
+    out[at] = sum / plan->weight + rng_float(rng, -plan->half_width, plan->half_width);
 }
 
 static void noise_walk(const noise_desc *desc, float *out)
@@ -408,8 +406,10 @@ static void noise_walk(const noise_desc *desc, float *out)
     }
     float range = desc->range > 0 ? desc->range : NOISE_DEFAULT_RANGE;
     float smoothing = desc->smoothing > 0 ? desc->smoothing : NOISE_DEFAULT_SMOOTHING;
-    float amplitude[NOISE_MAX_OCTAVES];
+    /* One past the octaves: a random corner's, the plain range. */
+    float amplitude[NOISE_MAX_OCTAVES + 1];
     noise_amplitudes(&grid, range, smoothing, amplitude);
+    amplitude[NOISE_MAX_OCTAVES] = range;
     rng_state rng;
     rng_seed(&rng, desc->seed);
 
@@ -447,7 +447,7 @@ static void noise_walk(const noise_desc *desc, float *out)
                     int plan_count = 0;
                     for (unsigned midway = 0; midway <= every_axis_set; midway++)
                         if (noise_bit_count(midway) == phase && !(midway & ~row_splitting))
-                            plans[plan_count++] = noise_plan_of(midway, lo, run, grid.stride, range, amplitude);
+                            plans[plan_count++] = noise_plan_of(midway, lo, run, grid.stride, amplitude);
                     for (int block = 0; plan_count && block < run[0]->count; block++)
                         for (int plan = 0; plan < plan_count; plan++)
                             noise_set_point(out, &plans[plan], (ptrdiff_t)block * run[0]->width, &rng);

@@ -148,30 +148,45 @@ static GLuint gfx_texture_begin(GLenum kind)
     return texture;
 }
 
-static void gfx_texture_mipmaps(GLenum kind)
+/* The next mipmap level, in place: each axis longer than one texel is
+ * halved in turn (x, then y, then z), every texel becoming the rounded
+ * mean (a + b + 1) / 2 of the pair it replaces; a texel written never lies
+ * past the first of its pair, so nothing is overwritten before it is read.
+ * That is what llvmpipe's glGenerateMipmap gives, bit for bit (gfx_test);
+ * it is made here because that call first compiles a blit program for
+ * each kind of texture, 0.1-0.2 s of the precalc. Halves size[] too. */
+static void gfx_mipmap_halve(uint8_t *rgba, int *size)
 {
-    glTexParameteri(kind, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(kind, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(kind, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(kind, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    glTexParameteri(kind, GL_TEXTURE_WRAP_R, GL_REPEAT);
-    glGenerateMipmap(kind);
+    size_t bytes = (size_t)size[0] * (size_t)size[1] * (size_t)size[2] * 4, row = 4;
+    for (int axis = 0; axis < 3; axis++) {
+        if (size[axis] > 1) {
+            const uint8_t *in = rgba;
+            uint8_t *out = rgba;
+            for (size_t pair = bytes / (2 * row); pair--; in += row)
+                for (size_t i = row; i--; in++)
+                    *out++ = (uint8_t)((in[0] + in[row] + 1) >> 1);
+            size[axis] /= 2;
+            bytes /= 2;
+        }
+        row *= (size_t)size[axis];
+    }
 }
 
-GLuint gfx_texture_2d(int width, int height, const uint8_t *rgba)
-{
-    GLuint texture = gfx_texture_begin(GL_TEXTURE_2D);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    gfx_texture_mipmaps(GL_TEXTURE_2D);
-    return texture;
-}
-
-GLuint gfx_texture_3d(int width, int height, int depth, const uint8_t *rgba)
+GLuint gfx_texture_3d(int width, int height, int depth, uint8_t *rgba)
 {
     GLuint texture = gfx_texture_begin(GL_TEXTURE_3D);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, width, height, depth, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    gfx_texture_mipmaps(GL_TEXTURE_3D);
-    return texture;
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_REPEAT);
+    int size[3] = {width, height, depth};
+    for (int level = 0;; level++) {
+        glTexImage3D(GL_TEXTURE_3D, level, GL_RGBA8, size[0], size[1], size[2], 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        if (size[0] * size[1] * size[2] == 1)
+            return texture;
+        gfx_mipmap_halve(rgba, size);
+    }
 }
 
 GLuint gfx_texture_2d_r8_nearest(int width, int height, const uint8_t *texels)

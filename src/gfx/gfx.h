@@ -48,10 +48,12 @@ typedef struct gfx_viewport {
 } gfx_viewport;
 gfx_viewport gfx_letterbox(int framebuffer_width, int framebuffer_height);
 
-/* Textures from caller-owned RGBA8 texels (x fastest). Mipmapped, trilinear
- * and repeating: every generated texture tiles. */
-GLuint gfx_texture_2d(int width, int height, const uint8_t *rgba);
-GLuint gfx_texture_3d(int width, int height, int depth, const uint8_t *rgba);
+/* A texture from caller-owned RGBA8 texels (x fastest), whose sides are
+ * powers of two. Mipmapped (the levels are made on the CPU, over the
+ * texels: they are left holding the smaller levels), trilinear and
+ * repeating: every generated texture tiles. A 2-D one is made as depth 1
+ * (see lit.fs.glsl's u_surface). */
+GLuint gfx_texture_3d(int width, int height, int depth, uint8_t *rgba);
 /* One 8-bit channel, nearest filtering, no mipmaps: crisp bitmap glyphs at
  * any integer scale. */
 GLuint gfx_texture_2d_r8_nearest(int width, int height, const uint8_t *texels);

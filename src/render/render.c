@@ -66,7 +66,7 @@ static struct {
     text_renderer text;
     GLuint shadow_framebuffer, shadow_texture;
     GLuint empty_vertex_array, points_vertex_array, points_buffer;
-    GLuint white_texture_2d, white_texture_3d;
+    GLuint white_texture_3d;
     render_frame frame;
     render_pass pass;
     bool sky_pending;                   /* the colour pass' sky is still to draw */
@@ -137,8 +137,7 @@ bool render_init(void)
     render.depth_model = glGetUniformLocation(render.depth_program, "u_model");
 
     /* Unused samplers still need a complete texture bound: a white texel. */
-    static const uint8_t white[4] = {255, 255, 255, 255};
-    render.white_texture_2d = gfx_texture_2d(1, 1, white);
+    static uint8_t white[4] = {255, 255, 255, 255};
     render.white_texture_3d = gfx_texture_3d(1, 1, 1, white);
 
     glGenTextures(1, &render.shadow_texture);
@@ -195,7 +194,6 @@ void render_free(void)
     glDeleteVertexArrays(1, &render.glyph_vertex_array);
     glDeleteFramebuffers(1, &render.shadow_framebuffer);
     glDeleteTextures(1, &render.shadow_texture);
-    glDeleteTextures(1, &render.white_texture_2d);
     glDeleteTextures(1, &render.white_texture_3d);
     glDeleteBuffers(1, &render.points_buffer);
     glDeleteVertexArrays(1, &render.points_vertex_array);
@@ -430,7 +428,7 @@ void render_mesh_runs(const gfx_mesh *mesh, const int *firsts, const int *index_
     glUniform1f(u->detail_per_m, material->detail_per_m);
     glUniform3fv(u->detail_offset, 1, &material->detail_offset.x);
     glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, material->surface_texture ? material->surface_texture : render.white_texture_2d);
+    glBindTexture(GL_TEXTURE_3D, material->surface_texture ? material->surface_texture : render.white_texture_3d);
     bool blend = material->transparent;
     if (blend) {
         glEnable(GL_BLEND);

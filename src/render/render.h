@@ -52,7 +52,7 @@ typedef struct render_material {
      * is sampled at two scales so its repeat never shows on a mountain. */
     bool detail_terrain;
     vec3 detail_offset;         /* moves the texture (animated surfaces) */
-    GLuint surface_texture;     /* 2-D, through the vertex uv; 0 = none */
+    GLuint surface_texture;     /* 2-D (a 3-D one of depth 1), through the vertex uv; 0 = none */
 } render_material;
 
 typedef struct render_frame {

@@ -109,8 +109,8 @@ void film_texture_build(film_gpu *gpu, int texture)
     float *scratch = malloc(texture_scratch_bytes(desc));
     texture_generate(desc, texels, scratch);
     const int *size = desc->noise.size;
-    gpu->textures[texture] = desc->noise.dims == 3 ? gfx_texture_3d(size[0], size[1], size[2], texels)
-                                                   : gfx_texture_2d(size[0], size[1], texels);
+    /* A 2-D texture is a 3-D one of one layer (see lit.fs.glsl's u_surface). */
+    gpu->textures[texture] = gfx_texture_3d(size[0], size[1], desc->noise.dims == 3 ? size[2] : 1, texels);
     free(texels);
     free(scratch);
 }

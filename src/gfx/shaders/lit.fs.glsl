@@ -23,7 +23,11 @@ uniform float u_detail_per_m;
 uniform float u_detail_amount;
 uniform vec3 u_detail_offset;
 // 2-D texture through the vertex uv (the flag); white where there is none.
-uniform sampler2D u_surface;
+// Stored as a 3-D texture one layer deep, sampled at that layer's centre:
+// its mipmaps are made the way the 3-D textures' are, where a 2-D kind of
+// texture costs llvmpipe another mipmap program to compile (0.1-0.17 s of
+// precalc).
+uniform sampler3D u_surface;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;
 in vec3 v_world;
@@ -84,7 +88,7 @@ void main()
     // The detail texture tints the surface (2.0: its colours are the
     // surface's, vertex colour 0.5 grey).
     albedo *= mix(vec3(1.0), texture(u_detail, (v_world + u_detail_offset) * u_detail_per_m).rgb * 2.0,
-                  u_detail_amount) * texture(u_surface, v_uv).rgb;
+                  u_detail_amount) * texture(u_surface, vec3(v_uv, 0.5)).rgb;
 #endif
     albedo *= albedo;
 
