@@ -61,8 +61,9 @@ static sys_process *spawn_ffmpeg(const capture_desc *desc, const char *audio_pat
     char *const lossy[] = {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p",
                            "-c:a", "aac", "-b:a", "192k", "-movflags", "+faststart", "-f", "mp4", 0};
     char *const exact[] = {"-c:v", "ffv1", "-pix_fmt", "bgr0", "-c:a", "flac", "-f", "matroska", 0};
+    /* rgb0: the fourth byte of a pixel is padding (see gfx_readback_collect). */
     char *argv[64] = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-nostdin", "-y",
-                      "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0",
+                      "-f", "rawvideo", "-pix_fmt", "rgb0", "-s", size, "-r", rate, "-i", "pipe:0",
                       "-f", "f32le", "-ar", audio_rate, "-ac", "2", "-i", (char *)audio_path,
                       "-map", "0:v", "-map", "1:a"};
     int argc = 28;
@@ -101,6 +102,8 @@ int capture_run(const capture_desc *desc)
     int64_t audio_frames = frames * SOUNDTRACK_SAMPLE_RATE / desc->fps;
     int status = 1;
     static still_session session;
+    static gfx_readback readback;
+    bool reading = false;
     sys_process *ffmpeg = 0;
     size_t frame_bytes = (size_t)desc->width * (size_t)desc->height * 4;
     uint8_t *staging = 0;
@@ -114,47 +117,62 @@ int capture_run(const capture_desc *desc)
         capture_fail("out of memory for", desc->path);
         sys_process_finish(ffmpeg, true);
     } else {
-        /* Rendering and encoding overlap: frame k is handed to a writer
-         * thread that feeds ffmpeg while frame k+1 renders; the two
-         * staging buffers take turns. */
-        double started = seconds_now(), shown = 0, drawing = 0, reading = 0, waiting = 0;
-        int64_t k = 0;
-        for (; k < frames && !sys_interrupted(); k++) {
-            /* Exact film time of frame k, in whole microseconds as --still
-             * rounds it. */
-            int64_t t_us = desc->from_us + (int64_t)((double)k * 1e6 / desc->fps + 0.5);
+        /* Three stages overlap: frame k is drawn while the renderer still
+         * finishes frame k-1 (read back through a pixel-pack buffer) and a
+         * writer thread feeds frame k-2 to ffmpeg; the two staging buffers
+         * take turns. */
+        gfx_readback_create(&readback, desc->width, desc->height);
+        reading = true;
+        capture_timing timing = {0};
+        double started = seconds_now(), shown = 0;
+        int64_t written = 0; /* frames handed to the writer */
+        bool handed = true;
+        for (int64_t k = 0; k <= frames && handed && !sys_interrupted(); k++) {
             double at = seconds_now();
-            still_draw(&session, t_us, -1);
-            double drawn = seconds_now();
+            if (k < frames) {
+                /* Exact film time of frame k, in whole microseconds as
+                 * --still rounds it. */
+                int64_t t_us = desc->from_us + (int64_t)((double)k * 1e6 / desc->fps + 0.5);
+                still_draw(&session, t_us, -1);
+                double commands = seconds_now();
+                timing.drawing_s += commands - at;
+                gfx_readback_start(&readback, &session.target);
+                at = seconds_now();
+                timing.starting_s += at - commands;
+            }
+            double drawn = at;
+            if (k == 0)
+                continue;
             uint8_t *frame = staging + (size_t)(k & 1) * frame_bytes;
-            memcpy(frame, still_read(&session), frame_bytes);
-            double read = seconds_now();
-            bool handed = sys_process_write_async(ffmpeg, frame, frame_bytes);
-            drawing += drawn - at;
-            reading += read - drawn;
-            waiting += seconds_now() - read;
-            if (!handed)
-                break;
+            gfx_readback_collect(&readback, frame);
+            double collected = seconds_now();
+            handed = sys_process_write_async(ffmpeg, frame, frame_bytes);
+            written += handed;
+            timing.collecting_s += collected - drawn;
+            timing.handing_s += seconds_now() - collected;
             if (seconds_now() - shown > CAPTURE_PROGRESS_INTERVAL_S) {
-                show_progress(k + 1, frames, started, 0);
+                show_progress(k, frames, started, 0);
                 shown = seconds_now();
             }
         }
         double flushing = seconds_now();
-        if (!sys_process_flush(ffmpeg) && k == frames)
-            k--;
-        waiting += seconds_now() - flushing;
-        int ffmpeg_status = sys_process_finish(ffmpeg, sys_interrupted() || k < frames);
-        show_progress(k, frames, started, 1);
-        /* Where the time went: the renderer, the read-back, and the wait
-         * for ffmpeg to take the previous frame (encoding slower than
-         * rendering shows here). */
-        fprintf(stderr, "capture: %.1f s drawing, %.1f s reading back, %.1f s waiting for ffmpeg\n", drawing,
-                reading, waiting);
+        if (!sys_process_flush(ffmpeg) && written == frames)
+            written--;
+        timing.handing_s += seconds_now() - flushing;
+        int ffmpeg_status = sys_process_finish(ffmpeg, sys_interrupted() || written < frames);
+        show_progress(written, frames, started, 1);
+        timing.frames = written;
+        timing.total_s = seconds_now() - started;
+        fprintf(stderr,
+                "capture: %.1f s drawing, %.1f s starting read-backs, %.1f s collecting frames, %.1f s handing them "
+                "to ffmpeg\n",
+                timing.drawing_s, timing.starting_s, timing.collecting_s, timing.handing_s);
+        if (desc->timing)
+            *desc->timing = timing;
         if (sys_interrupted()) {
             status = 128 + sys_interrupted();
             fprintf(stderr, MM_ERROR_PREFIX "capture interrupted; nothing written to %s\n", desc->path);
-        } else if (k < frames || ffmpeg_status != 0) {
+        } else if (written < frames || ffmpeg_status != 0) {
             capture_fail("ffmpeg failed; nothing written to", desc->path);
         } else if (!sys_file_rename(part_path, desc->path)) {
             capture_fail("cannot rename the finished capture to", desc->path);
@@ -162,6 +180,8 @@ int capture_run(const capture_desc *desc)
             status = 0;
         }
     }
+    if (reading)
+        gfx_readback_free(&readback);
     free(staging);
     if (status != 0)
         sys_file_remove(part_path);

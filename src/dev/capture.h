@@ -17,11 +17,23 @@
 
 #include <stdint.h>
 
+/* Where a capture's time went, in seconds over all frames, as the render
+ * loop sees it: drawing (the simulation and making the frame's commands),
+ * starting the frame's read-back (the renderer finishing it, where the
+ * driver does that before the call returns), collecting the frame before
+ * (waiting for its read-back and copying it out), handing it over (waiting
+ * for the writer thread to take it: ffmpeg slower than the renderer). */
+typedef struct capture_timing {
+    int64_t frames;
+    double drawing_s, starting_s, collecting_s, handing_s, total_s;
+} capture_timing;
+
 typedef struct capture_desc {
     const char *path;       /* ends in .mp4 or .mkv */
     int width, height;
     int fps;
     int64_t from_us, to_us;
+    capture_timing *timing; /* 0, or filled in when the capture ends */
 } capture_desc;
 
 /* Returns the process exit status: 0 done, 1 failed (said on stderr),

@@ -1,6 +1,7 @@
 #include "gfx/gfx.h"
 
 #include <stddef.h>
+#include <string.h>
 
 #include "config.h"
 
@@ -242,6 +243,46 @@ void gfx_target_read(const gfx_target *target, uint8_t *rgba)
     for (size_t i = 3; i < row_bytes * (size_t)target->height; i += 4)
         rgba[i] = 255;
 }
+
+#if MM_DEV
+void gfx_readback_create(gfx_readback *readback, int width, int height)
+{
+    *readback = (gfx_readback){.width = width, .height = height};
+    glGenBuffers(GFX_READBACK_RING, readback->buffers);
+    for (int i = 0; i < GFX_READBACK_RING; i++) {
+        glBindBuffer(GL_PIXEL_PACK_BUFFER, readback->buffers[i]);
+        glBufferData(GL_PIXEL_PACK_BUFFER, (GLsizeiptr)width * height * 4, 0, GL_STREAM_READ);
+    }
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+void gfx_readback_start(gfx_readback *readback, const gfx_target *target)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, target->framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, readback->buffers[readback->started++ % GFX_READBACK_RING]);
+    glReadPixels(0, 0, readback->width, readback->height, GL_RGBA, GL_UNSIGNED_BYTE, 0);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+void gfx_readback_collect(gfx_readback *readback, uint8_t *rgb0)
+{
+    size_t row_bytes = (size_t)readback->width * 4;
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, readback->buffers[readback->collected++ % GFX_READBACK_RING]);
+    const uint8_t *rows = glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, (GLsizeiptr)(row_bytes * readback->height),
+                                           GL_MAP_READ_BIT);
+    /* GL's rows run bottom-up, every video format's top-down. */
+    for (int y = 0; y < readback->height; y++)
+        memcpy(rgb0 + (size_t)y * row_bytes, rows + (size_t)(readback->height - 1 - y) * row_bytes, row_bytes);
+    glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+void gfx_readback_free(gfx_readback *readback)
+{
+    glDeleteBuffers(GFX_READBACK_RING, readback->buffers);
+}
+#endif
 
 void gfx_target_free(gfx_target *target)
 {

@@ -70,4 +70,35 @@ bool gfx_target_create(gfx_target *target, int width, int height);
 void gfx_target_read(const gfx_target *target, uint8_t *rgba);
 void gfx_target_free(gfx_target *target);
 
+#if MM_DEV
+/* Reading a target back without waiting for it (capture, dev build only):
+ * a read started after frame k is drawn lands in one of a ring of
+ * pixel-pack buffers and is collected after frame k+1 has been drawn, so
+ * the renderer finishes frame k while the next frame's commands are made
+ * (where glReadPixels into a buffer returns at once: a GPU; llvmpipe
+ * finishes the frame first).
+ *
+ *     gfx_readback_create(&r, target.width, target.height);
+ *     draw 0; gfx_readback_start(&r, &target);
+ *     draw 1; gfx_readback_start(&r, &target); gfx_readback_collect(&r, rgba);  // frame 0
+ *     ...     gfx_readback_collect(&r, rgba);                                   // the last
+ *     gfx_readback_free(&r);
+ */
+#define GFX_READBACK_RING 2
+typedef struct gfx_readback {
+    GLuint buffers[GFX_READBACK_RING];
+    int width, height;
+    unsigned started, collected;
+} gfx_readback;
+void gfx_readback_create(gfx_readback *readback, int width, int height);
+/* Starts reading the target; at most GFX_READBACK_RING reads may be
+ * waiting to be collected. */
+void gfx_readback_start(gfx_readback *readback, const gfx_target *target);
+/* The oldest read not yet collected, as top-down rows of 4 bytes a pixel:
+ * red, green, blue and a byte to ignore (alpha as blending left it, which
+ * ffmpeg's rgb0 reads as padding). Waits for it if it has not landed. */
+void gfx_readback_collect(gfx_readback *readback, uint8_t *rgb0);
+void gfx_readback_free(gfx_readback *readback);
+#endif
+
 #endif
