@@ -137,7 +137,7 @@ bool render_init(void)
     render.depth_model = glGetUniformLocation(render.depth_program, "u_model");
 
     /* Unused samplers still need a complete texture bound: a white texel. */
-    static uint8_t white[4] = {255, 255, 255, 255};
+    uint8_t white[4] = {255, 255, 255, 255};
     render.white_texture_3d = gfx_texture_3d(1, 1, 1, white);
 
     glGenTextures(1, &render.shadow_texture);
