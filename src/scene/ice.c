@@ -2,6 +2,7 @@
 #include "scene/ice.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #define ICE_DEFAULT_MIN_DEPTH_M 0.05f
 #define ICE_DEFAULT_LAKE_DEPTH_M 0.5f
@@ -54,12 +55,35 @@ static float ice_default(float value, float fallback)
 
 /* ------------------------------------------------------------ flood */
 
-static int ice_sample_compare(const void *a, const void *b)
+/* A height's bits turned into a key that sorts as the heights do: -0
+   folded into +0 (they compare equal), negatives' bits reversed. */
+static uint32_t ice_sort_key(float height)
 {
-    const ice_sample *p = a, *q = b;
-    if (p->height != q->height)
-        return p->height < q->height ? -1 : 1;
-    return (p->index > q->index) - (p->index < q->index);
+    height += 0.0f;
+    uint32_t bits;
+    memcpy(&bits, &height, sizeof bits);
+    return bits >> 31 ? ~bits : bits | 0x80000000u;
+}
+
+/* Samples listed in index order, sorted by height, ties by index: a
+   byte-at-a-time radix sort of the keys, stable, so equal heights keep
+   their index order. spare holds as many samples; after the four passes
+   the result is back in order. About a third of the flood's time went to a
+   qsort through a comparison function. */
+static void ice_sort(ice_sample *order, ice_sample *spare, size_t count)
+{
+    for (int shift = 0; shift < 32; shift += 8) {
+        size_t start[257] = {0};
+        for (size_t s = 0; s < count; s++)
+            start[(ice_sort_key(order[s].height) >> shift & 255) + 1]++;
+        for (int digit = 0; digit < 256; digit++)
+            start[digit + 1] += start[digit];
+        for (size_t s = 0; s < count; s++)
+            spare[start[ice_sort_key(order[s].height) >> shift & 255]++] = order[s];
+        ice_sample *sorted = spare;
+        spare = order;
+        order = sorted;
+    }
 }
 
 static int32_t ice_root(int32_t *parent, int32_t s)
@@ -118,7 +142,8 @@ static void ice_flood(const terrain *t, ice_scratch *m, uint8_t *flags, float ma
     size_t count = (size_t)n * (size_t)n;
     for (size_t s = 0; s < count; s++)
         m->order[s] = (ice_sample){t->height[s], (int32_t)s};
-    qsort(m->order, count, sizeof *m->order, ice_sample_compare);
+    /* parent and next, not yet in use, side by side hold count samples. */
+    ice_sort(m->order, (ice_sample *)m->parent, count);
     for (size_t k = 0; k < count; k++) {
         int32_t s = m->order[k].index;
         float height = m->order[k].height;

@@ -78,11 +78,6 @@ int strcmp(const char *a, const char *b)
     return sys_sdl_imported.f.strcmp(a, b);
 }
 
-void qsort(void *items, size_t count, size_t size, int (*compare)(const void *, const void *))
-{
-    sys_sdl_imported.f.qsort(items, count, size, compare);
-}
-
 int fputc(int c, FILE *stream)
 {
     return sys_sdl_imported.f.fputc(c, stream);

@@ -35,7 +35,7 @@
     X(SDL_CloseAudioDevice) X(SDL_CreateThread) X(SDL_WaitEventTimeout) SYS_LIBC_IMPORTS(X)
 #define SYS_LIBC_IMPORTS(X)                                                                                 \
     X(floorf) X(ceilf) X(floor) X(fminf) X(fmaxf) X(sinf) X(sincosf) X(tanf) X(atan2f) X(expf) X(malloc)    \
-    X(free) X(atof) X(strcmp) X(qsort) X(fputc) X(sigaction)
+    X(free) X(atof) X(strcmp) X(fputc) X(sigaction)
 
 /* glibc declares it only for _GNU_SOURCE; gcc calls it for a sine and a
  * cosine of one angle. */
