@@ -339,7 +339,7 @@ static int noise_runs(int span, int size, int depth, noise_weights weights, nois
 
 /* One kind of point of a row of blocks along axis 0: midway on the axes of
    `midway` and at the blocks' low end on the others (midway 0: a random
-   corner). In the row's first block it is at `at`; the pairs of neighbours
+   corner). In the run's first block it is at `at`; the pairs of neighbours
    it averages, the sum of their weights and its offset's half-width are
    the same in every block of the run, in noise_fill's order of operations. */
 typedef struct noise_plan {

@@ -23,10 +23,9 @@ uniform float u_detail_per_m;
 uniform float u_detail_amount;
 uniform vec3 u_detail_offset;
 // 2-D texture through the vertex uv (the flag); white where there is none.
-// Stored as a 3-D texture one layer deep, sampled at that layer's centre:
-// its mipmaps are made the way the 3-D textures' are, where a 2-D kind of
-// texture costs llvmpipe another mipmap program to compile (0.1-0.17 s of
-// precalc).
+// Stored as a 3-D texture one layer deep, sampled at that layer's centre
+// (the same texels), so one upload with its mipmaps made on the CPU
+// (gfx_texture_3d) serves every texture of the film.
 uniform sampler3D u_surface;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;
