@@ -1,9 +1,12 @@
 /* bench_render — what the film costs to draw and to prepare on the current
    GL (llvmpipe on a machine without a GPU):
      - precalc total, and each object's precalc time and triangle count;
-     - the frame time of the middle of every shot of the story's camera
-       keys (the median of a few frames each) at 640x360 and 1280x720, in
-       one process so the two sizes compare directly;
+     - the frame time at fixed film times, the middle of every shot (the
+       median of a few frames each) at 640x360 and 1280x720, in one process
+       so the two sizes compare directly, and the CPU time of the same frame
+       at 64x36, where almost no pixel is shaded: what the geometry costs;
+     - per beat, its slowest shot at 640x360, and over the outdoor beats
+       (prologue to memory) their median and their maximum;
      - for every shot of an outdoor beat (prologue to memory), the grass
        tufts, bushes and snowflakes drawn in view within 60 m of the camera,
        so thinning for speed cannot quietly lose the thin features.
@@ -20,7 +23,15 @@
 #define WARMUP_FRAMES 1
 #define TIMED_FRAMES 5
 #define QUICK_TIMED_FRAMES 3
-#define MAX_SHOTS 64
+/* The middle of every shot of the film at 3c2756e (the camera keys marked
+ * STORY_CUT, halfway to the next cut), fixed here so that timings before
+ * and after a change of the story compare at the same film times. */
+static const double bench_shot_seconds[] = {3.0,  10.2,  22.8,  38.4,  49.8,  56.4,  65.4,  76.8,
+                                            90.0, 105.0, 112.2, 120.0, 128.4, 132.0, 139.2, 151.2};
+#define BENCH_SHOTS (int)(sizeof bench_shot_seconds / sizeof bench_shot_seconds[0])
+/* A viewport this small shades almost no pixel. */
+#define GEOMETRY_WIDTH 64
+#define GEOMETRY_HEIGHT 36
 
 static int compare_doubles(const void *a, const void *b)
 {
@@ -68,22 +79,11 @@ static double frame_ms(const film_gpu *gpu, film_world *world, double film_secon
     return times[frames / 2] * 1e3;
 }
 
-/* The middle of every shot: from a key marked STORY_CUT to the next. */
-static int shot_middles(double *seconds)
+/* The median of count values (sorts them). */
+static double median(double *values, int count)
 {
-    int count = 0;
-    for (int k = 0; k < story_camera_key_count && count < MAX_SHOTS; k++) {
-        if (!(story_camera_keys[k].cut & STORY_CUT))
-            continue;
-        float end = STORY_END_BAR;
-        for (int next = k + 1; next < story_camera_key_count; next++)
-            if (story_camera_keys[next].cut & STORY_CUT) {
-                end = story_camera_keys[next].bar;
-                break;
-            }
-        seconds[count++] = STORY_BAR_SECONDS(0.5 * (story_camera_keys[k].bar + end));
-    }
-    return count;
+    qsort(values, (size_t)count, sizeof values[0], compare_doubles);
+    return count % 2 ? values[count / 2] : 0.5 * (values[count / 2 - 1] + values[count / 2]);
 }
 
 int main(void)
@@ -105,23 +105,44 @@ int main(void)
         printf("%-22s %7.2f ms %12d\n", film_object_name(i), gpu.build_seconds[i] * 1e3,
                gpu.meshes[i].index_count / 3);
 
-    double middles[MAX_SHOTS];
-    int shots = shot_middles(middles);
     printf("\nframe time, median of %d, at the middle of every shot; drawn in view within %.0f m\n", frames,
            FILM_CENSUS_RADIUS_M);
-    printf("%8s  %-13s %12s %8s %12s %8s %7s %7s %7s\n", "film s", "beat", "640x360 ms", "CPU ms", "1280x720 ms",
-           "CPU ms", "tufts", "bushes", "flakes");
-    for (int i = 0; i < shots; i++) {
-        film_census census;
-        double small_cpu, large_cpu;
-        double small = frame_ms(&gpu, &world, middles[i], 640, 360, frames, &census, &small_cpu);
-        double large = frame_ms(&gpu, &world, middles[i], 1280, 720, frames, &census, &large_cpu);
-        int beat = story_beat_at((float)middles[i]);
-        printf("%8.2f  %-13s %12.2f %8.1f %12.2f %8.1f", middles[i], story_beats[beat].id, small, small_cpu, large,
-               large_cpu);
+    printf("%8s  %-13s %12s %8s %12s %8s %11s %7s %7s %7s\n", "film s", "beat", "640x360 ms", "CPU ms", "1280x720 ms",
+           "CPU ms", "64x36 CPU", "tufts", "bushes", "flakes");
+    /* Per beat, its slowest shot at 640x360 (wall, CPU). */
+    double beat_wall[BEAT_COUNT] = {0}, beat_cpu[BEAT_COUNT] = {0};
+    for (int i = 0; i < BENCH_SHOTS; i++) {
+        film_census census, tiny_census;
+        double small_cpu, large_cpu, tiny_cpu;
+        double t = bench_shot_seconds[i];
+        double small = frame_ms(&gpu, &world, t, 640, 360, frames, &census, &small_cpu);
+        double large = frame_ms(&gpu, &world, t, 1280, 720, frames, &census, &large_cpu);
+        frame_ms(&gpu, &world, t, GEOMETRY_WIDTH, GEOMETRY_HEIGHT, frames, &tiny_census, &tiny_cpu);
+        int beat = story_beat_at((float)t);
+        beat_wall[beat] = small > beat_wall[beat] ? small : beat_wall[beat];
+        beat_cpu[beat] = small_cpu > beat_cpu[beat] ? small_cpu : beat_cpu[beat];
+        printf("%8.2f  %-13s %12.2f %8.1f %12.2f %8.1f %11.1f", t, story_beats[beat].id, small, small_cpu, large,
+               large_cpu, tiny_cpu);
         if (beat <= BEAT_MEMORY)
             printf(" %7d %7d %7d", census.grass_tufts, census.bushes, census.snowflakes);
         printf("\n");
+    }
+    printf("\nper beat, its slowest shot at 640x360\n%-13s %10s %8s\n", "beat", "wall ms", "CPU ms");
+    double outdoor_wall[BEAT_COUNT], outdoor_cpu[BEAT_COUNT];
+    int outdoor = 0;
+    for (int beat = 0; beat < BEAT_COUNT; beat++) {
+        if (beat_wall[beat] <= 0)
+            continue;
+        printf("%-13s %10.2f %8.1f\n", story_beats[beat].id, beat_wall[beat], beat_cpu[beat]);
+        if (beat <= BEAT_MEMORY) {
+            outdoor_wall[outdoor] = beat_wall[beat];
+            outdoor_cpu[outdoor++] = beat_cpu[beat];
+        }
+    }
+    if (outdoor) {
+        printf("outdoor median %10.2f %8.1f\n", median(outdoor_wall, outdoor), median(outdoor_cpu, outdoor));
+        /* median() sorted them: the last is the largest. */
+        printf("outdoor max    %10.2f %8.1f\n", outdoor_wall[outdoor - 1], outdoor_cpu[outdoor - 1]);
     }
     frame_free(&gpu);
     offscreen_close();
