@@ -7,6 +7,8 @@
        at 64x36, where almost no pixel is shaded: what the geometry costs;
      - per beat, its slowest shot at 640x360, and over the outdoor beats
        (prologue to memory) their median and their maximum;
+     - the primitives (triangles, points) a frame sends down the pipeline,
+       both passes together, counted by a GL query;
      - for every shot of an outdoor beat (prologue to memory), the grass
        tufts, bushes and snowflakes drawn in view within 60 m of the camera,
        so thinning for speed cannot quietly lose the thin features.
@@ -33,6 +35,13 @@ static const double bench_shot_seconds[] = {3.0,  10.2,  22.8,  38.4,  49.8,  56
 #define GEOMETRY_WIDTH 64
 #define GEOMETRY_HEIGHT 36
 
+/* The query entry points only the benchmark uses, loaded here. */
+static PFNGLGENQUERIESPROC gen_queries;
+static PFNGLBEGINQUERYPROC begin_query;
+static PFNGLENDQUERYPROC end_query;
+static PFNGLGETQUERYOBJECTUIVPROC get_query_uint;
+static GLuint primitives_query;
+
 static int compare_doubles(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -50,16 +59,20 @@ static double cpu_seconds_now(void)
 }
 
 /* The median frame time in ms (wall clock, and CPU in *cpu_ms), and what
- * the last frame drew. */
+ * the last frame drew (the census, and its primitives in *primitives). */
 static double frame_ms(const film_gpu *gpu, film_world *world, double film_seconds, int width, int height,
-                       int frames, film_census *census, double *cpu_ms)
+                       int frames, film_census *census, double *cpu_ms, unsigned *primitives)
 {
     gfx_target target;
     if (!gfx_target_create(&target, width, height))
         return -1;
     int64_t t_us = (int64_t)(film_seconds * 1e6);
     film_world_advance(world, t_us);
-    for (int i = 0; i < WARMUP_FRAMES; i++)
+    begin_query(GL_PRIMITIVES_GENERATED, primitives_query);
+    frame_draw(gpu, world, t_us, width, height);
+    end_query(GL_PRIMITIVES_GENERATED);
+    get_query_uint(primitives_query, GL_QUERY_RESULT, primitives);
+    for (int i = 1; i < WARMUP_FRAMES; i++)
         frame_draw(gpu, world, t_us, width, height);
     glFinish();
     double times[TIMED_FRAMES], cpu[TIMED_FRAMES];
@@ -92,6 +105,15 @@ int main(void)
         fprintf(stderr, "bench_render: no headless OpenGL 3.3 context\n");
         return 1;
     }
+    gen_queries = (PFNGLGENQUERIESPROC)offscreen_gl_proc("glGenQueries");
+    begin_query = (PFNGLBEGINQUERYPROC)offscreen_gl_proc("glBeginQuery");
+    end_query = (PFNGLENDQUERYPROC)offscreen_gl_proc("glEndQuery");
+    get_query_uint = (PFNGLGETQUERYOBJECTUIVPROC)offscreen_gl_proc("glGetQueryObjectuiv");
+    if (!gen_queries || !begin_query || !end_query || !get_query_uint) {
+        fprintf(stderr, "bench_render: no GL query functions\n");
+        return 1;
+    }
+    gen_queries(1, &primitives_query);
     const char *quick = getenv("MM_BENCH_QUICK");
     int frames = quick && quick[0] == '1' ? QUICK_TIMED_FRAMES : TIMED_FRAMES;
     static film_gpu gpu;
@@ -107,22 +129,24 @@ int main(void)
 
     printf("\nframe time, median of %d, at the middle of every shot; drawn in view within %.0f m\n", frames,
            FILM_CENSUS_RADIUS_M);
-    printf("%8s  %-13s %12s %8s %12s %8s %11s %7s %7s %7s\n", "film s", "beat", "640x360 ms", "CPU ms", "1280x720 ms",
-           "CPU ms", "64x36 CPU", "tufts", "bushes", "flakes");
+    printf("%8s  %-13s %12s %8s %12s %8s %11s %11s %7s %7s %7s\n", "film s", "beat", "640x360 ms", "CPU ms",
+           "1280x720 ms", "CPU ms", "64x36 CPU", "primitives", "tufts", "bushes", "flakes");
     /* Per beat, its slowest shot at 640x360 (wall, CPU). */
     double beat_wall[BEAT_COUNT] = {0}, beat_cpu[BEAT_COUNT] = {0};
     for (int i = 0; i < BENCH_SHOTS; i++) {
         film_census census, tiny_census;
         double small_cpu, large_cpu, tiny_cpu;
+        unsigned primitives, tiny_primitives;
         double t = bench_shot_seconds[i];
-        double small = frame_ms(&gpu, &world, t, 640, 360, frames, &census, &small_cpu);
-        double large = frame_ms(&gpu, &world, t, 1280, 720, frames, &census, &large_cpu);
-        frame_ms(&gpu, &world, t, GEOMETRY_WIDTH, GEOMETRY_HEIGHT, frames, &tiny_census, &tiny_cpu);
+        double small = frame_ms(&gpu, &world, t, 640, 360, frames, &census, &small_cpu, &primitives);
+        double large = frame_ms(&gpu, &world, t, 1280, 720, frames, &census, &large_cpu, &primitives);
+        frame_ms(&gpu, &world, t, GEOMETRY_WIDTH, GEOMETRY_HEIGHT, frames, &tiny_census, &tiny_cpu,
+                 &tiny_primitives);
         int beat = story_beat_at((float)t);
         beat_wall[beat] = small > beat_wall[beat] ? small : beat_wall[beat];
         beat_cpu[beat] = small_cpu > beat_cpu[beat] ? small_cpu : beat_cpu[beat];
-        printf("%8.2f  %-13s %12.2f %8.1f %12.2f %8.1f %11.1f", t, story_beats[beat].id, small, small_cpu, large,
-               large_cpu, tiny_cpu);
+        printf("%8.2f  %-13s %12.2f %8.1f %12.2f %8.1f %11.1f %11u", t, story_beats[beat].id, small, small_cpu,
+               large, large_cpu, tiny_cpu, primitives);
         if (beat <= BEAT_MEMORY)
             printf(" %7d %7d %7d", census.grass_tufts, census.bushes, census.snowflakes);
         printf("\n");

@@ -93,6 +93,20 @@ static void grass_disc(rng_state *rng, float r, float *x, float *z)
     } while (*x * *x + *z * *z > r * r);
 }
 
+/* The blade whose vertices start at `first`, through every step-th spine
+   point: a quad from each to the next, then a triangle to the tip. */
+static void grass_blade_triangles(uint32_t first, int step, geometry *g)
+{
+    int k = 0;
+    for (; k + step < GRASS_SEGMENTS; k += step) {
+        uint32_t left = first + 2 * (uint32_t)k, right = left + 1, next = 2 * (uint32_t)step;
+        geometry_triangle(g, left, right, right + next);
+        geometry_triangle(g, left, right + next, left + next);
+    }
+    uint32_t last_left = first + 2 * (uint32_t)k;
+    geometry_triangle(g, last_left, last_left + 1, first + 2 * GRASS_SEGMENTS);
+}
+
 static void grass_build_blade(rng_state *rng, vec3 position, geometry *g)
 {
     float dx, dz, vx, vz;
@@ -131,13 +145,7 @@ static void grass_build_blade(rng_state *rng, vec3 position, geometry *g)
         geometry_vertex_uv(g, vec3_sub(spine[k], half_width), normal, color, 0, along);
         geometry_vertex_uv(g, vec3_add(spine[k], half_width), normal, color, 1, along);
     }
-    for (int k = 0; k + 1 < GRASS_SEGMENTS; k++) {
-        uint32_t left = first + 2 * (uint32_t)k, right = left + 1;
-        geometry_triangle(g, left, right, right + 2);
-        geometry_triangle(g, left, right + 2, left + 2);
-    }
-    uint32_t last_left = first + 2 * (GRASS_SEGMENTS - 1);
-    geometry_triangle(g, last_left, last_left + 1, last_left + 2);
+    grass_blade_triangles(first, 1, g);
 }
 
 void grass_build_tuft(uint64_t seed, vec3 position, geometry *g)
@@ -152,4 +160,10 @@ void grass_build_field(const vec3 *positions, int count, uint64_t seed, geometry
 {
     for (int k = 0; k < count; k++)
         grass_build_tuft(seed + (uint64_t)k * GRASS_TUFT_SEED_STEP, positions[k], g);
+}
+
+void grass_build_coarse(uint32_t first_vertex, int count, int step, geometry *g)
+{
+    for (int blade = 0; blade < count * GRASS_BLADES_PER_TUFT; blade++)
+        grass_blade_triangles(first_vertex + (uint32_t)(blade * GRASS_VERTICES_PER_BLADE), step, g);
 }

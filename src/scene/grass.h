@@ -90,4 +90,13 @@ void grass_build_tuft(uint64_t seed, vec3 position, geometry *g);
 /* count tufts, each with a seed derived from seed and its index. */
 void grass_build_field(const vec3 *positions, int count, uint64_t seed, geometry *g);
 
+/* Level of detail for far tufts: triangles only (appended to g's indices),
+   over the vertices of a field of count tufts built from first_vertex on.
+   Each blade goes through every step-th spine point and the tip (step 1
+   is the field's own triangulation; GRASS_SEGMENTS: one triangle from the
+   root to the tip), so it keeps its outline within the bend between the
+   points it skips. GRASS_COARSE_TRIANGLES_PER_TUFT: how many a tuft gets. */
+void grass_build_coarse(uint32_t first_vertex, int count, int step, geometry *g);
+#define GRASS_COARSE_TRIANGLES_PER_TUFT(step) (GRASS_BLADES_PER_TUFT * (2 * ((GRASS_SEGMENTS - 1) / (step)) + 1))
+
 #endif

@@ -3,6 +3,9 @@
 #include "world/family.h"
 
 #include <math.h>
+#if MM_DEV
+#include <stdlib.h>
+#endif
 
 #include "scene/bush.h"
 #include "scene/grass.h"
@@ -21,6 +24,20 @@
 #define GRASS_TUFT_REACH_M vec3_make(0.6f, 0.6f, 0.6f)
 #define LAND_HALF_M 800.0f          /* the terrain spans 1536 m; its box, with margin */
 
+/* Level of detail (the distances are from the camera): grass level l
+ * draws each blade through every (2l + 1)-th spine point (grass.h), from
+ * GRASS_LOD_START_M * (l + 1)^2 on. */
+#define GRASS_LODS 3
+#define GRASS_LOD_START_M 20.0f
+
+/* The dev build draws everything at full detail when MM_FULL_DETAIL is
+ * set: the reference the level of detail is compared with. */
+#if MM_DEV
+#define LAND_FULL_DETAIL (getenv("MM_FULL_DETAIL") != 0)
+#else
+#define LAND_FULL_DETAIL 0
+#endif
+
 /* Bushes: distinct shrubs from seeds, placed around the clearing. */
 #define BUSH_COUNT 6
 #define BUSH_RING_RADIUS_M 6.0f
@@ -37,9 +54,13 @@
 /* ------------------------------------------------------------ land */
 
 /* The terrain mesh's chunks (terrain.h), kept from the build so a pass
- * draws only those in its view: the camera's, or the sun's shadow map. */
+ * draws only those in its view (the camera's, or the sun's shadow map),
+ * each at the level of detail of its distance from the camera: level l
+ * from TERRAIN_LOD_START_M * 2^(l - 1) on. */
 #define TERRAIN_MAX_CHUNKS 1024
-static terrain_chunk terrain_mesh_chunks[TERRAIN_MAX_CHUNKS];
+#define TERRAIN_LODS 4
+#define TERRAIN_LOD_START_M 150.0f
+static terrain_chunk terrain_mesh_chunks[TERRAIN_LODS][TERRAIN_MAX_CHUNKS];
 static int terrain_mesh_chunk_count;
 
 static void build_terrain(geometry *g)
@@ -49,11 +70,16 @@ static void build_terrain(geometry *g)
     int count = terrain_chunk_count(ground, TERRAIN_MESH_STRIDE);
     /* Too many chunks: the mesh is drawn whole. */
     terrain_mesh_chunk_count = count <= TERRAIN_MAX_CHUNKS ? count : 0;
-    if (terrain_mesh_chunk_count)
-        terrain_chunks(ground, TERRAIN_MESH_STRIDE, terrain_mesh_chunks);
+    if (!terrain_mesh_chunk_count)
+        return;
+    terrain_chunks(ground, TERRAIN_MESH_STRIDE, terrain_mesh_chunks[0]);
+    /* The coarser levels' triangles follow, over the same vertices. */
+    for (int level = 1; level < TERRAIN_LODS; level++)
+        terrain_build_level(ground, TERRAIN_MESH_STRIDE, level, 0, g, terrain_mesh_chunks[level]);
 }
 
-/* Draws the chunks in the pass' view, neighbouring runs joined. The
+/* Draws the chunks in the pass' view, nearest first (what is hidden
+ * behind them is then never shaded), at their levels of detail. The
  * terrain's model stays at the origin, so the chunks' boxes are world
  * boxes. */
 static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, const render_material *material,
@@ -64,17 +90,30 @@ static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, co
         return;
     }
     static int firsts[TERRAIN_MAX_CHUNKS], counts[TERRAIN_MAX_CHUNKS];
+    static float distances[TERRAIN_MAX_CHUNKS];
     int runs = 0;
+    vec3 eye = view->camera;
     for (int i = 0; i < terrain_mesh_chunk_count; i++) {
-        const terrain_chunk *c = &terrain_mesh_chunks[i];
+        const terrain_chunk *c = &terrain_mesh_chunks[0][i];
         if (!model_bounds_visible((model_bounds){c->min, c->max}, &view->view_projection))
             continue;
-        if (runs && firsts[runs - 1] + counts[runs - 1] == c->first_index) {
-            counts[runs - 1] += c->index_count;
-        } else {
-            firsts[runs] = c->first_index;
-            counts[runs++] = c->index_count;
+        /* From the camera to the nearest point of the chunk's box. */
+        vec3 nearest = vec3_make(fmaxf(c->min.x, fminf(eye.x, c->max.x)), fmaxf(c->min.y, fminf(eye.y, c->max.y)),
+                                 fmaxf(c->min.z, fminf(eye.z, c->max.z)));
+        float distance = vec3_length(vec3_sub(nearest, eye));
+        int level = 0;
+        while (level + 1 < TERRAIN_LODS && !LAND_FULL_DETAIL && distance > TERRAIN_LOD_START_M * (float)(1 << level))
+            level++;
+        const terrain_chunk *run = &terrain_mesh_chunks[level][i];
+        int at = runs++;
+        for (; at > 0 && distances[at - 1] > distance; at--) {
+            distances[at] = distances[at - 1];
+            firsts[at] = firsts[at - 1];
+            counts[at] = counts[at - 1];
         }
+        distances[at] = distance;
+        firsts[at] = run->first_index;
+        counts[at] = run->index_count;
     }
     render_mesh_runs(mesh, firsts, counts, runs, placement, material);
 }
@@ -128,6 +167,19 @@ static void build_grass(geometry *g)
                                    (grass_area){STAGE_CLEARING_X, STAGE_CLEARING_Z, GRASS_RADIUS_M}, GRASS_TUFTS,
                                    grass_spots);
     grass_build_field(grass_spots, grass_spot_count, GRASS_SEED, g);
+    /* The coarser levels' triangles follow the field's, over its vertices. */
+    for (int level = 1; level < GRASS_LODS; level++)
+        grass_build_coarse(0, grass_spot_count, 2 * level + 1, g);
+}
+
+/* The level a tuft at distance_m gets. */
+static int grass_lod(float distance_m)
+{
+    int level = 0;
+    while (level + 1 < GRASS_LODS && !LAND_FULL_DETAIL &&
+           distance_m > GRASS_LOD_START_M * (float)((level + 1) * (level + 1)))
+        level++;
+    return level;
 }
 
 static void grass_draw(const model *m, const scene_view *view, const model_frame *frame)
@@ -139,7 +191,6 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
     /* Only the tufts in view, neighbouring runs of the mesh joined. The
      * field's model stays at the origin: spots are world points. */
     static int firsts[GRASS_TUFTS], counts[GRASS_TUFTS];
-    const int tuft_indices = 3 * GRASS_TRIANGLES_PER_TUFT;
     int runs = 0;
     for (int i = 0; i < grass_spot_count; i++) {
         vec3 at = grass_spots[i];
@@ -147,10 +198,17 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
         if (!model_bounds_visible(box, &view->view_projection))
             continue;
         world_census_count(&world_census.grass_tufts, at, view);
-        if (runs && firsts[runs - 1] + counts[runs - 1] == i * tuft_indices) {
+        /* Level l's triangles start after the field's and the levels'
+         * before it. */
+        int level = grass_lod(vec3_length(vec3_sub(at, view->camera))), first = 0;
+        for (int l = 0; l < level; l++)
+            first += 3 * grass_spot_count * GRASS_COARSE_TRIANGLES_PER_TUFT(2 * l + 1);
+        int tuft_indices = 3 * GRASS_COARSE_TRIANGLES_PER_TUFT(2 * level + 1);
+        first += i * tuft_indices;
+        if (runs && firsts[runs - 1] + counts[runs - 1] == first) {
             counts[runs - 1] += tuft_indices;
         } else {
-            firsts[runs] = i * tuft_indices;
+            firsts[runs] = first;
             counts[runs++] = tuft_indices;
         }
     }
