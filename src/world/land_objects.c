@@ -24,11 +24,18 @@
 #define GRASS_TUFT_REACH_M vec3_make(0.6f, 0.6f, 0.6f)
 #define LAND_HALF_M 800.0f          /* the terrain spans 1536 m; its box, with margin */
 
-/* Level of detail (the distances are from the camera): grass level l
- * draws each blade through every (2l + 1)-th spine point (grass.h), from
- * GRASS_LOD_START_M * (l + 1)^2 on. */
+/* Level of detail, by how many pixels a metre covers where a thing
+ * stands (land_pixels_per_metre): grass level l draws each blade through
+ * every (l + 1)-th spine point (grass.h) where a metre covers at most
+ * GRASS_LOD_PIXELS_PER_M / l^2 pixels (10 m and 40 m away at 640x360);
+ * terrain level l, cells 2^l times the mesh's, where such a cell covers
+ * at most TERRAIN_LOD_CELL_PIXELS. Closer than that, the coarse outline
+ * of a blade or the snow and rock pattern of a mountainside (the lit
+ * shader draws it from the interpolated normals) would show. */
 #define GRASS_LODS 3
-#define GRASS_LOD_START_M 20.0f
+#define GRASS_LOD_PIXELS_PER_M 37.0f
+#define TERRAIN_LODS 4
+#define TERRAIN_LOD_CELL_PIXELS 5.0f
 
 /* The dev build draws everything at full detail when MM_FULL_DETAIL is
  * set: the reference the level of detail is compared with. */
@@ -37,6 +44,15 @@
 #else
 #define LAND_FULL_DETAIL 0
 #endif
+
+/* The pixels one metre covers distance_m from the camera. Both passes
+ * draw the camera's frame, so the shadow map gets the levels the picture
+ * does. */
+static float land_pixels_per_metre(float distance_m)
+{
+    const render_frame *f = render_current_frame();
+    return (float)f->viewport.height / (2 * tanf(f->fov_y * 0.5f) * distance_m);
+}
 
 /* Bushes: distinct shrubs from seeds, placed around the clearing. */
 #define BUSH_COUNT 6
@@ -55,11 +71,8 @@
 
 /* The terrain mesh's chunks (terrain.h), kept from the build so a pass
  * draws only those in its view (the camera's, or the sun's shadow map),
- * each at the level of detail of its distance from the camera: level l
- * from TERRAIN_LOD_START_M * 2^(l - 1) on. */
+ * each at its level of detail. */
 #define TERRAIN_MAX_CHUNKS 1024
-#define TERRAIN_LODS 4
-#define TERRAIN_LOD_START_M 150.0f
 static terrain_chunk terrain_mesh_chunks[TERRAIN_LODS][TERRAIN_MAX_CHUNKS];
 static int terrain_mesh_chunk_count;
 
@@ -93,16 +106,20 @@ static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, co
     static float distances[TERRAIN_MAX_CHUNKS];
     int runs = 0;
     vec3 eye = view->camera;
+    const terrain *ground = &stage_land_get()->ground;
     for (int i = 0; i < terrain_mesh_chunk_count; i++) {
         const terrain_chunk *c = &terrain_mesh_chunks[0][i];
-        if (!model_bounds_visible((model_bounds){c->min, c->max}, &view->view_projection))
+        if (!model_bounds_visible((model_bounds){c->min, c->max}, &view->view_projection) ||
+            !render_shadow_reaches_view(c->min, c->max))
             continue;
         /* From the camera to the nearest point of the chunk's box. */
         vec3 nearest = vec3_make(fmaxf(c->min.x, fminf(eye.x, c->max.x)), fmaxf(c->min.y, fminf(eye.y, c->max.y)),
                                  fmaxf(c->min.z, fminf(eye.z, c->max.z)));
         float distance = vec3_length(vec3_sub(nearest, eye));
+        float cell_pixels = ground->cell_m * TERRAIN_MESH_STRIDE * land_pixels_per_metre(distance);
         int level = 0;
-        while (level + 1 < TERRAIN_LODS && !LAND_FULL_DETAIL && distance > TERRAIN_LOD_START_M * (float)(1 << level))
+        while (level + 1 < TERRAIN_LODS && !LAND_FULL_DETAIL &&
+               cell_pixels * (float)(2 << level) <= TERRAIN_LOD_CELL_PIXELS)
             level++;
         const terrain_chunk *run = &terrain_mesh_chunks[level][i];
         int at = runs++;
@@ -169,15 +186,16 @@ static void build_grass(geometry *g)
     grass_build_field(grass_spots, grass_spot_count, GRASS_SEED, g);
     /* The coarser levels' triangles follow the field's, over its vertices. */
     for (int level = 1; level < GRASS_LODS; level++)
-        grass_build_coarse(0, grass_spot_count, 2 * level + 1, g);
+        grass_build_coarse(0, grass_spot_count, level + 1, g);
 }
 
 /* The level a tuft at distance_m gets. */
 static int grass_lod(float distance_m)
 {
+    float pixels_per_metre = land_pixels_per_metre(distance_m);
     int level = 0;
     while (level + 1 < GRASS_LODS && !LAND_FULL_DETAIL &&
-           distance_m > GRASS_LOD_START_M * (float)((level + 1) * (level + 1)))
+           pixels_per_metre * (float)((level + 1) * (level + 1)) <= GRASS_LOD_PIXELS_PER_M)
         level++;
     return level;
 }
@@ -202,8 +220,8 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
          * before it. */
         int level = grass_lod(vec3_length(vec3_sub(at, view->camera))), first = 0;
         for (int l = 0; l < level; l++)
-            first += 3 * grass_spot_count * GRASS_COARSE_TRIANGLES_PER_TUFT(2 * l + 1);
-        int tuft_indices = 3 * GRASS_COARSE_TRIANGLES_PER_TUFT(2 * level + 1);
+            first += 3 * grass_spot_count * GRASS_COARSE_TRIANGLES_PER_TUFT(l + 1);
+        int tuft_indices = 3 * GRASS_COARSE_TRIANGLES_PER_TUFT(level + 1);
         first += i * tuft_indices;
         if (runs && firsts[runs - 1] + counts[runs - 1] == first) {
             counts[runs - 1] += tuft_indices;
