@@ -268,6 +268,9 @@ static void build_bushes(geometry *g)
 static void bushes_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
     const render_material bark = {.tint = {1, 1, 1, 1}};
+    model_bounds box = model_world_bounds(m);
+    if (!render_shadow_reaches_view(box.min, box.max))
+        return;
     world_draw_mesh(m, frame, FILM_OBJECT_BUSHES, &bark);
 #if MM_DEV
     for (int i = 0; i < BUSH_COUNT; i++)
