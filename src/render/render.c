@@ -293,44 +293,6 @@ static void render_shadow_scissor(void)
     glScissor((GLint)x0, (GLint)y0, x1 > x0 ? (GLsizei)(x1 - x0) : 0, y1 > y0 ? (GLsizei)(y1 - y0) : 0);
 }
 
-/* A caster's shadow falls from it away from the sun, at most through the
- * depth of the sun's box: inside the hull of its box and the box moved
- * that far. The hull is out of the camera's view when all its corners
- * lie outside one plane of the view's pyramid (behind the eye, or beyond
- * one of its four sides). */
-bool render_shadow_reaches_view(vec3 min, vec3 max)
-{
-    const render_frame *f = &render.frame;
-    if (render.pass != RENDER_PASS_SHADOW)
-        return true;
-    vec3 forward = vec3_normalize(vec3_sub(f->target, f->eye));
-    vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
-    vec3 up = vec3_cross(right, forward);
-    float tan_y = tanf(f->fov_y * 0.5f);
-    float tan_x = tan_y * (float)f->viewport.width / (float)(f->viewport.height > 0 ? f->viewport.height : 1);
-    /* Inward normals: a point p (from the eye) is inside where dot >= 0. */
-    const vec3 planes[5] = {
-        forward,
-        vec3_sub(vec3_scale(forward, tan_x), right),
-        vec3_add(vec3_scale(forward, tan_x), right),
-        vec3_sub(vec3_scale(forward, tan_y), up),
-        vec3_add(vec3_scale(forward, tan_y), up),
-    };
-    vec3 sweep = vec3_scale(f->sun_direction, -RENDER_SHADOW_DEPTH_M);
-    for (int plane = 0; plane < 5; plane++) {
-        bool outside = true;
-        for (int corner = 0; corner < 16 && outside; corner++) {
-            vec3 p = vec3_make(corner & 1 ? max.x : min.x, corner & 2 ? max.y : min.y, corner & 4 ? max.z : min.z);
-            if (corner & 8)
-                p = vec3_add(p, sweep);
-            outside = vec3_dot(vec3_sub(p, f->eye), planes[plane]) < 0;
-        }
-        if (outside)
-            return false;
-    }
-    return true;
-}
-
 void render_shadow_pass(void)
 {
     render.pass = RENDER_PASS_SHADOW;

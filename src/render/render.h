@@ -76,10 +76,6 @@ void render_color_pass(void);
 void render_end(void);
 
 render_pass render_current_pass(void);
-/* Whether the shadow of what lies in the box min..max can fall into the
- * camera's view: casters for which this is false need not be drawn into
- * the shadow map. Always true outside the shadow pass. */
-bool render_shadow_reaches_view(vec3 min, vec3 max);
 const render_frame *render_current_frame(void);
 mat4 render_view_projection(void);
 

@@ -368,64 +368,17 @@ void terrain_build_geometry(const terrain *t, int stride, geometry *g)
             geometry_vertex_uv(g, vec3_make(x, t->height[i + (size_t)j * t->samples], z), normal, color,
                                x / t->desc.uv_scale_m, z / t->desc.uv_scale_m);
         }
-    terrain_build_level(t, stride, 0, first, g, 0);
-}
-
-/* The quads a0..a1 x b0..b1 of the mesh, two triangles each. */
-static void terrain_fine_triangles(uint32_t first, int side, int a0, int b0, int a1, int b1, geometry *g)
-{
-    for (int b = b0; b < b1; b++)
-        for (int a = a0; a < a1; a++) {
-            uint32_t v00 = first + (uint32_t)(a + b * side), v10 = v00 + 1;
-            uint32_t v01 = v00 + (uint32_t)side, v11 = v01 + 1;
-            /* (x, z) -> (x, z+1) -> (x+1, z) turns counter-clockwise seen from +y. */
-            geometry_triangle(g, v00, v01, v10);
-            geometry_triangle(g, v10, v01, v11);
-        }
-}
-
-/* The cell of step x step quads at (a0, b0) inside the chunk a..a1 x b..b1
-   (mesh vertices), as a fan from its centre round its corners; a side on
-   the chunk's border goes through every vertex on it. */
-static void terrain_fan_cell(uint32_t first, int side, int step, int a0, int b0, const int chunk[4], geometry *g)
-{
-    /* Clockwise in (x, z), as the front faces' triangles are. */
-    static const int corner[5][2] = {{0, 0}, {0, 1}, {1, 1}, {1, 0}, {0, 0}};
-    uint32_t centre = first + (uint32_t)(a0 + step / 2 + (b0 + step / 2) * side);
-    for (int k = 0; k < 4; k++) {
-        int pa = a0 + corner[k][0] * step, pb = b0 + corner[k][1] * step;
-        int da = (corner[k + 1][0] - corner[k][0]), db = (corner[k + 1][1] - corner[k][1]);
-        int qa = pa + da * step, qb = pb + db * step;
-        bool border = (pa == qa && (pa == chunk[0] || pa == chunk[2])) || (pb == qb && (pb == chunk[1] || pb == chunk[3]));
-        int segments = border ? step : 1, length = step / segments;
-        for (int j = 0; j < segments; j++) {
-            int a = pa + da * j * length, b = pb + db * j * length;
-            uint32_t p = first + (uint32_t)(a + b * side);
-            geometry_triangle(g, centre, p, p + (uint32_t)((da + db * side) * length));
-        }
-    }
-}
-
-void terrain_build_level(const terrain *t, int stride, int level, uint32_t first, geometry *g, terrain_chunk *chunks)
-{
-    int side = terrain_mesh_side(t, stride < 1 ? 1 : stride), quads = side - 1, step = 1 << level;
+    int quads = side - 1;
     for (int chunk_b = 0; chunk_b < quads; chunk_b += TERRAIN_CHUNK_QUADS)
-        for (int chunk_a = 0; chunk_a < quads; chunk_a += TERRAIN_CHUNK_QUADS) {
-            int end_a = chunk_a + TERRAIN_CHUNK_QUADS < quads ? chunk_a + TERRAIN_CHUNK_QUADS : quads;
-            int end_b = chunk_b + TERRAIN_CHUNK_QUADS < quads ? chunk_b + TERRAIN_CHUNK_QUADS : quads;
-            const int chunk[4] = {chunk_a, chunk_b, end_a, end_b};
-            int start = g->index_count;
-            if (level == 0 || (end_a - chunk_a) % step || (end_b - chunk_b) % step)
-                terrain_fine_triangles(first, side, chunk_a, chunk_b, end_a, end_b, g);
-            else
-                for (int b = chunk_b; b < end_b; b += step)
-                    for (int a = chunk_a; a < end_a; a += step)
-                        terrain_fan_cell(first, side, step, a, b, chunk, g);
-            if (chunks) {
-                chunks->first_index = start;
-                chunks++->index_count = g->index_count - start;
-            }
-        }
+        for (int chunk_a = 0; chunk_a < quads; chunk_a += TERRAIN_CHUNK_QUADS)
+            for (int b = chunk_b; b < quads && b < chunk_b + TERRAIN_CHUNK_QUADS; b++)
+                for (int a = chunk_a; a < quads && a < chunk_a + TERRAIN_CHUNK_QUADS; a++) {
+                    uint32_t v00 = first + (uint32_t)(a + b * side), v10 = v00 + 1;
+                    uint32_t v01 = v00 + (uint32_t)side, v11 = v01 + 1;
+                    /* (x, z) -> (x, z+1) -> (x+1, z) turns counter-clockwise seen from +y. */
+                    geometry_triangle(g, v00, v01, v10);
+                    geometry_triangle(g, v10, v01, v11);
+                }
 }
 
 int terrain_chunk_count(const terrain *t, int stride)

@@ -175,18 +175,4 @@ typedef struct terrain_chunk {
 int terrain_chunk_count(const terrain *t, int stride);
 void terrain_chunks(const terrain *t, int stride, terrain_chunk *chunks);
 
-/* Level of detail for far chunks: the triangles of every chunk at `level`
-   appended to g, over the vertices of terrain_build_geometry(t, stride)
-   (which start at vertex `first`), chunk by chunk in mesh order; when
-   chunks is not 0, each chunk's run (first_index from the start of g) is
-   written there (their boxes are terrain_chunks'). Level 0 is the mesh's
-   own triangulation; level l joins 2^l x 2^l quads into a cell fanned out
-   from its centre vertex, and a cell's side on the chunk's border keeps
-   every vertex on it. So every chunk, at any level, meets its neighbours
-   along the very edges of the full mesh: neighbours at different levels
-   leave no crack. A chunk whose side is no multiple of 2^l keeps its
-   level 0 triangles. */
-void terrain_build_level(const terrain *t, int stride, int level, uint32_t first, geometry *g,
-                         terrain_chunk *chunks);
-
 #endif

@@ -367,93 +367,6 @@ static void chunks_cover_the_mesh_once_and_bound_their_triangles(void **state)
     }
 }
 
-/* Level of detail: whatever level each chunk is drawn at, neighbouring
-   chunks meet along the same vertices (no crack), each chunk still covers
-   its own square once with triangles facing up, and coarser levels draw
-   fewer triangles. Checked on the mesh's grid: a chunk's triangle edges
-   that lie on its border must be exactly the unit edges of the full mesh
-   along that border, so the border is the same at every level. */
-#define LOD_LEVELS 4
-static void coarse_levels_keep_chunk_borders_whole_and_cover_each_chunk(void **state)
-{
-    /* Whole chunks, and a map whose last chunks are 6 quads wide. */
-    static const int cells[] = {2 * TERRAIN_CHUNK_QUADS, 2 * TERRAIN_CHUNK_QUADS + 6};
-    for (size_t c = 0; c < sizeof cells / sizeof cells[0]; c++) {
-        generated g = make_terrain((terrain_desc){.cells = cells[c], .seed = 5});
-        const terrain *t = &g.t;
-        int side = cells[c] + 1, count = terrain_chunk_count(t, 1);
-        geometry dry = geometry_make(0, 0, 0, 0);
-        terrain_build_geometry(t, 1, &dry);
-        for (int level = 1; level < LOD_LEVELS; level++)
-            terrain_build_level(t, 1, level, 0, &dry, 0);
-        gfx_vertex *vertices = malloc(sizeof *vertices * dry.vertex_count);
-        uint32_t *indices = malloc(sizeof *indices * dry.index_count);
-        geometry mesh = geometry_make(vertices, dry.vertex_count, indices, dry.index_count);
-        terrain_build_geometry(t, 1, &mesh);
-        terrain_chunk *chunks = malloc(sizeof *chunks * (size_t)count * LOD_LEVELS);
-        terrain_chunks(t, 1, chunks);
-        for (int level = 1; level < LOD_LEVELS; level++)
-            terrain_build_level(t, 1, level, 0, &mesh, chunks + level * count);
-        assert_false(mesh.overflow);
-        /* Unit edges on the border, counted per chunk: 4 sides. */
-        int *border = malloc(sizeof *border * (size_t)side * 4);
-        for (int k = 0; k < count; k++) {
-            const terrain_chunk *box = &chunks[k];
-            int a0 = (int)lroundf((box->min.x + t->half_size_m) / t->cell_m);
-            int b0 = (int)lroundf((box->min.z + t->half_size_m) / t->cell_m);
-            int a1 = (int)lroundf((box->max.x + t->half_size_m) / t->cell_m);
-            int b1 = (int)lroundf((box->max.z + t->half_size_m) / t->cell_m);
-            int previous_triangles = 0;
-            for (int level = 0; level < LOD_LEVELS; level++) {
-                const terrain_chunk *run = &chunks[level * count + k];
-                memset(border, 0, sizeof *border * (size_t)side * 4);
-                double area = 0;
-                for (int i = run->first_index; i < run->first_index + run->index_count; i += 3) {
-                    int a[3], b[3];
-                    for (int v = 0; v < 3; v++) {
-                        a[v] = (int)(indices[i + v] % (uint32_t)side);
-                        b[v] = (int)(indices[i + v] / (uint32_t)side);
-                        assert_true(a[v] >= a0 && a[v] <= a1 && b[v] >= b0 && b[v] <= b1);
-                    }
-                    /* Seen from above (x right, z up) the front faces turn clockwise. */
-                    double twice = (double)(a[1] - a[0]) * (b[2] - b[0]) - (double)(a[2] - a[0]) * (b[1] - b[0]);
-                    assert_true(twice < 0);
-                    area -= twice * 0.5;
-                    for (int e = 0; e < 3; e++) {
-                        int pa = a[e], pb = b[e], qa = a[(e + 1) % 3], qb = b[(e + 1) % 3];
-                        int lo_a = pa < qa ? pa : qa, lo_b = pb < qb ? pb : qb;
-                        int sides[4] = {pa == a0 && qa == a0, pb == b0 && qb == b0, pa == a1 && qa == a1,
-                                        pb == b1 && qb == b1};
-                        for (int s = 0; s < 4; s++) {
-                            if (!sides[s])
-                                continue;
-                            /* Only unit edges may lie on the border. */
-                            assert_int_equal(abs(pa - qa) + abs(pb - qb), 1);
-                            border[s * side + (s % 2 ? lo_a : lo_b)]++;
-                        }
-                    }
-                }
-                assert_true(fabs(area - (double)(a1 - a0) * (b1 - b0)) < 1e-6);
-                for (int s = 0; s < 4; s++) {
-                    int from = s % 2 ? a0 : b0, to = s % 2 ? a1 : b1;
-                    for (int u = from; u < to; u++)
-                        assert_int_equal(border[s * side + u], 1);
-                }
-                int triangles = run->index_count / 3;
-                bool whole = (a1 - a0) % (1 << level) == 0 && (b1 - b0) % (1 << level) == 0;
-                if (level > 0 && whole)
-                    assert_true(triangles < previous_triangles);
-                previous_triangles = triangles;
-            }
-        }
-        free(border);
-        free(chunks);
-        free(vertices);
-        free(indices);
-        free(g.buffer);
-    }
-}
-
 static void ground_point_follows_the_ground_smoothly(void **state)
 {
     generated g = make_terrain((terrain_desc){.seed = SHIPPED_SEED});
@@ -504,7 +417,6 @@ int main(void)
         cmocka_unit_test(rock_shows_on_steep_slopes_and_high_peaks_only),
         cmocka_unit_test(mesh_covers_the_map_faces_up_and_colours_rock),
         cmocka_unit_test(chunks_cover_the_mesh_once_and_bound_their_triangles),
-        cmocka_unit_test(coarse_levels_keep_chunk_borders_whole_and_cover_each_chunk),
         cmocka_unit_test(ground_point_follows_the_ground_smoothly),
     };
     return cmocka_run_group_tests(tests, 0, 0);

@@ -24,18 +24,14 @@
 #define GRASS_TUFT_REACH_M vec3_make(0.6f, 0.6f, 0.6f)
 #define LAND_HALF_M 800.0f          /* the terrain spans 1536 m; its box, with margin */
 
-/* Level of detail, by how many pixels a metre covers where a thing
- * stands (land_pixels_per_metre): grass level l draws each blade through
- * every (l + 1)-th spine point (grass.h) where a metre covers at most
- * GRASS_LOD_PIXELS_PER_M / l^2 pixels (10 m and 40 m away at 640x360);
- * terrain level l, cells 2^l times the mesh's, where such a cell covers
- * at most TERRAIN_LOD_CELL_PIXELS. Closer than that, the coarse outline
- * of a blade or the snow and rock pattern of a mountainside (the lit
- * shader draws it from the interpolated normals) would show. */
+/* Grass level of detail: level l draws each blade through every
+ * (l + 1)-th spine point (grass.h), from GRASS_LOD_START_M * l^2 from the
+ * camera on (10 m and 40 m). Closer, the coarser outline of a blade would
+ * show; beyond 10 m a blade is under a pixel wide at 640x360. The levels
+ * were set by the picture: lod_test keeps them within 35 dB of full
+ * detail. */
 #define GRASS_LODS 3
-#define GRASS_LOD_PIXELS_PER_M 37.0f
-#define TERRAIN_LODS 4
-#define TERRAIN_LOD_CELL_PIXELS 5.0f
+#define GRASS_LOD_START_M 10.0f
 
 /* The dev build draws everything at full detail when MM_FULL_DETAIL is
  * set: the reference the level of detail is compared with. */
@@ -44,15 +40,6 @@
 #else
 #define LAND_FULL_DETAIL 0
 #endif
-
-/* The pixels one metre covers distance_m from the camera. Both passes
- * draw the camera's frame, so the shadow map gets the levels the picture
- * does. */
-static float land_pixels_per_metre(float distance_m)
-{
-    const render_frame *f = render_current_frame();
-    return (float)f->viewport.height / (2 * tanf(f->fov_y * 0.5f) * distance_m);
-}
 
 /* Bushes: distinct shrubs from seeds, placed around the clearing. */
 #define BUSH_COUNT 6
@@ -70,10 +57,9 @@ static float land_pixels_per_metre(float distance_m)
 /* ------------------------------------------------------------ land */
 
 /* The terrain mesh's chunks (terrain.h), kept from the build so a pass
- * draws only those in its view (the camera's, or the sun's shadow map),
- * each at its level of detail. */
+ * draws only those in its view: the camera's, or the sun's shadow map. */
 #define TERRAIN_MAX_CHUNKS 1024
-static terrain_chunk terrain_mesh_chunks[TERRAIN_LODS][TERRAIN_MAX_CHUNKS];
+static terrain_chunk terrain_mesh_chunks[TERRAIN_MAX_CHUNKS];
 static int terrain_mesh_chunk_count;
 
 static void build_terrain(geometry *g)
@@ -83,18 +69,13 @@ static void build_terrain(geometry *g)
     int count = terrain_chunk_count(ground, TERRAIN_MESH_STRIDE);
     /* Too many chunks: the mesh is drawn whole. */
     terrain_mesh_chunk_count = count <= TERRAIN_MAX_CHUNKS ? count : 0;
-    if (!terrain_mesh_chunk_count)
-        return;
-    terrain_chunks(ground, TERRAIN_MESH_STRIDE, terrain_mesh_chunks[0]);
-    /* The coarser levels' triangles follow, over the same vertices. */
-    for (int level = 1; level < TERRAIN_LODS; level++)
-        terrain_build_level(ground, TERRAIN_MESH_STRIDE, level, 0, g, terrain_mesh_chunks[level]);
+    if (terrain_mesh_chunk_count)
+        terrain_chunks(ground, TERRAIN_MESH_STRIDE, terrain_mesh_chunks);
 }
 
-/* Draws the chunks in the pass' view, nearest first (what is hidden
- * behind them is then never shaded), at their levels of detail. The
- * terrain's model stays at the origin, so the chunks' boxes are world
- * boxes. */
+/* Draws the chunks in the pass' view, nearest first: what they hide is
+ * then never shaded. The terrain's model stays at the origin, so the
+ * chunks' boxes are world boxes. */
 static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, const render_material *material,
                                  const scene_view *view)
 {
@@ -105,23 +86,12 @@ static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, co
     static int firsts[TERRAIN_MAX_CHUNKS], counts[TERRAIN_MAX_CHUNKS];
     static float distances[TERRAIN_MAX_CHUNKS];
     int runs = 0;
-    vec3 eye = view->camera;
-    const terrain *ground = &stage_land_get()->ground;
     for (int i = 0; i < terrain_mesh_chunk_count; i++) {
-        const terrain_chunk *c = &terrain_mesh_chunks[0][i];
-        if (!model_bounds_visible((model_bounds){c->min, c->max}, &view->view_projection) ||
-            !render_shadow_reaches_view(c->min, c->max))
+        const terrain_chunk *c = &terrain_mesh_chunks[i];
+        if (!model_bounds_visible((model_bounds){c->min, c->max}, &view->view_projection))
             continue;
-        /* From the camera to the nearest point of the chunk's box. */
-        vec3 nearest = vec3_make(fmaxf(c->min.x, fminf(eye.x, c->max.x)), fmaxf(c->min.y, fminf(eye.y, c->max.y)),
-                                 fmaxf(c->min.z, fminf(eye.z, c->max.z)));
-        float distance = vec3_length(vec3_sub(nearest, eye));
-        float cell_pixels = ground->cell_m * TERRAIN_MESH_STRIDE * land_pixels_per_metre(distance);
-        int level = 0;
-        while (level + 1 < TERRAIN_LODS && !LAND_FULL_DETAIL &&
-               cell_pixels * (float)(2 << level) <= TERRAIN_LOD_CELL_PIXELS)
-            level++;
-        const terrain_chunk *run = &terrain_mesh_chunks[level][i];
+        /* Nearest first, by the distance to the chunk's middle. */
+        float distance = vec3_length(vec3_sub(vec3_scale(vec3_add(c->min, c->max), 0.5f), view->camera));
         int at = runs++;
         for (; at > 0 && distances[at - 1] > distance; at--) {
             distances[at] = distances[at - 1];
@@ -129,8 +99,8 @@ static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, co
             counts[at] = counts[at - 1];
         }
         distances[at] = distance;
-        firsts[at] = run->first_index;
-        counts[at] = run->index_count;
+        firsts[at] = c->first_index;
+        counts[at] = c->index_count;
     }
     render_mesh_runs(mesh, firsts, counts, runs, placement, material);
 }
@@ -189,17 +159,6 @@ static void build_grass(geometry *g)
         grass_build_coarse(0, grass_spot_count, level + 1, g);
 }
 
-/* The level a tuft at distance_m gets. */
-static int grass_lod(float distance_m)
-{
-    float pixels_per_metre = land_pixels_per_metre(distance_m);
-    int level = 0;
-    while (level + 1 < GRASS_LODS && !LAND_FULL_DETAIL &&
-           pixels_per_metre * (float)((level + 1) * (level + 1)) <= GRASS_LOD_PIXELS_PER_M)
-        level++;
-    return level;
-}
-
 static void grass_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
     /* Blades a few centimetres wide cast shadows no one would see. */
@@ -216,12 +175,15 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
         if (!model_bounds_visible(box, &view->view_projection))
             continue;
         world_census_count(&world_census.grass_tufts, at, view);
-        /* Level l's triangles start after the field's and the levels'
-         * before it. */
-        int level = grass_lod(vec3_length(vec3_sub(at, view->camera))), first = 0;
-        for (int l = 0; l < level; l++)
-            first += 3 * grass_spot_count * GRASS_COARSE_TRIANGLES_PER_TUFT(l + 1);
-        int tuft_indices = 3 * GRASS_COARSE_TRIANGLES_PER_TUFT(level + 1);
+        /* Level l's triangles follow the field's and the levels' before it. */
+        float distance = vec3_length(vec3_sub(at, view->camera));
+        int first = 0, tuft_indices = 3 * GRASS_TRIANGLES_PER_TUFT;
+        for (int level = 1; level < GRASS_LODS && !LAND_FULL_DETAIL &&
+                            distance > GRASS_LOD_START_M * (float)(level * level);
+             level++) {
+            first += grass_spot_count * tuft_indices;
+            tuft_indices = 3 * GRASS_COARSE_TRIANGLES_PER_TUFT(level + 1);
+        }
         first += i * tuft_indices;
         if (runs && firsts[runs - 1] + counts[runs - 1] == first) {
             counts[runs - 1] += tuft_indices;
@@ -268,9 +230,6 @@ static void build_bushes(geometry *g)
 static void bushes_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
     const render_material bark = {.tint = {1, 1, 1, 1}};
-    model_bounds box = model_world_bounds(m);
-    if (!render_shadow_reaches_view(box.min, box.max))
-        return;
     world_draw_mesh(m, frame, FILM_OBJECT_BUSHES, &bark);
 #if MM_DEV
     for (int i = 0; i < BUSH_COUNT; i++)

@@ -48,24 +48,11 @@ static void snow_draw(const model *m, const scene_view *view, const model_frame 
 {
     const snow_state *snow = &frame->world->snow;
     const float white[4] = {0.97f, 0.98f, 1.0f, 0.9f};
-    if (render_current_pass() != RENDER_PASS_COLOR)
-        return;
-    /* Only the flakes in view (each with its size round it), in their
-     * order: the rest would be clipped away after their vertex work. */
-    static float shown[SNOW_BLIZZARD_COUNT][4];
-    int count = 0;
-    for (int i = 0; i < snow->active; i++) {
-        const snow_flake *flake = &snow->flakes[i];
-        vec3 reach = vec3_make(flake->size, flake->size, flake->size);
-        model_bounds box = {vec3_sub(flake->position, reach), vec3_add(flake->position, reach)};
-        if (!model_bounds_visible(box, &view->view_projection))
-            continue;
-        world_census_count(&world_census.snowflakes, flake->position, view);
-        float *point = shown[count++];
-        point[0] = flake->position.x, point[1] = flake->position.y, point[2] = flake->position.z;
-        point[3] = flake->size;
-    }
-    render_points(shown, sizeof shown[0], count, white);
+    render_points(snow->flakes, sizeof(snow_flake), snow->active, white);
+#if MM_DEV
+    for (int i = 0; i < snow->active; i++)
+        world_census_count(&world_census.snowflakes, snow->flakes[i].position, view);
+#endif
 }
 
 static const model_class snow_class = {MODEL_NAME("snow") snow_reset_model, snow_step_model, snow_draw, 0};
