@@ -3,6 +3,9 @@
 #include "world/family.h"
 
 #include <math.h>
+#if MM_DEV
+#include <stdlib.h>
+#endif
 
 #include "scene/bush.h"
 #include "scene/grass.h"
@@ -20,6 +23,23 @@
 /* How far a tuft's blades reach from its spot, each way: its box in view. */
 #define GRASS_TUFT_REACH_M vec3_make(0.6f, 0.6f, 0.6f)
 #define LAND_HALF_M 800.0f          /* the terrain spans 1536 m; its box, with margin */
+
+/* Grass level of detail: level l draws each blade through every
+ * (l + 1)-th spine point (grass.h), from GRASS_LOD_START_M * l^2 from the
+ * camera on (10 m and 40 m). Closer, the coarser outline of a blade would
+ * show; beyond 10 m a blade is under a pixel wide at 640x360. The levels
+ * were set by the picture: lod_test keeps them within 35 dB of full
+ * detail. */
+#define GRASS_LODS 3
+#define GRASS_LOD_START_M 10.0f
+
+/* The dev build draws everything at full detail when MM_FULL_DETAIL is
+ * set: the reference the level of detail is compared with. */
+#if MM_DEV
+#define LAND_FULL_DETAIL (getenv("MM_FULL_DETAIL") != 0)
+#else
+#define LAND_FULL_DETAIL 0
+#endif
 
 /* Bushes: distinct shrubs from seeds, placed around the clearing. */
 #define BUSH_COUNT 6
@@ -53,9 +73,9 @@ static void build_terrain(geometry *g)
         terrain_chunks(ground, TERRAIN_MESH_STRIDE, terrain_mesh_chunks);
 }
 
-/* Draws the chunks in the pass' view, neighbouring runs joined. The
- * terrain's model stays at the origin, so the chunks' boxes are world
- * boxes. */
+/* Draws the chunks in the pass' view, nearest first: what they hide is
+ * then never shaded. The terrain's model stays at the origin, so the
+ * chunks' boxes are world boxes. */
 static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, const render_material *material,
                                  const scene_view *view)
 {
@@ -64,17 +84,23 @@ static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, co
         return;
     }
     static int firsts[TERRAIN_MAX_CHUNKS], counts[TERRAIN_MAX_CHUNKS];
+    static float distances[TERRAIN_MAX_CHUNKS];
     int runs = 0;
     for (int i = 0; i < terrain_mesh_chunk_count; i++) {
         const terrain_chunk *c = &terrain_mesh_chunks[i];
         if (!model_bounds_visible((model_bounds){c->min, c->max}, &view->view_projection))
             continue;
-        if (runs && firsts[runs - 1] + counts[runs - 1] == c->first_index) {
-            counts[runs - 1] += c->index_count;
-        } else {
-            firsts[runs] = c->first_index;
-            counts[runs++] = c->index_count;
+        /* Nearest first, by the distance to the chunk's middle. */
+        float distance = vec3_length(vec3_sub(vec3_scale(vec3_add(c->min, c->max), 0.5f), view->camera));
+        int at = runs++;
+        for (; at > 0 && distances[at - 1] > distance; at--) {
+            distances[at] = distances[at - 1];
+            firsts[at] = firsts[at - 1];
+            counts[at] = counts[at - 1];
         }
+        distances[at] = distance;
+        firsts[at] = c->first_index;
+        counts[at] = c->index_count;
     }
     render_mesh_runs(mesh, firsts, counts, runs, placement, material);
 }
@@ -128,6 +154,9 @@ static void build_grass(geometry *g)
                                    (grass_area){STAGE_CLEARING_X, STAGE_CLEARING_Z, GRASS_RADIUS_M}, GRASS_TUFTS,
                                    grass_spots);
     grass_build_field(grass_spots, grass_spot_count, GRASS_SEED, g);
+    /* The coarser levels' triangles follow the field's, over its vertices. */
+    for (int level = 1; level < GRASS_LODS; level++)
+        grass_build_coarse(0, grass_spot_count, level + 1, g);
 }
 
 static void grass_draw(const model *m, const scene_view *view, const model_frame *frame)
@@ -139,7 +168,6 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
     /* Only the tufts in view, neighbouring runs of the mesh joined. The
      * field's model stays at the origin: spots are world points. */
     static int firsts[GRASS_TUFTS], counts[GRASS_TUFTS];
-    const int tuft_indices = 3 * GRASS_TRIANGLES_PER_TUFT;
     int runs = 0;
     for (int i = 0; i < grass_spot_count; i++) {
         vec3 at = grass_spots[i];
@@ -147,10 +175,20 @@ static void grass_draw(const model *m, const scene_view *view, const model_frame
         if (!model_bounds_visible(box, &view->view_projection))
             continue;
         world_census_count(&world_census.grass_tufts, at, view);
-        if (runs && firsts[runs - 1] + counts[runs - 1] == i * tuft_indices) {
+        /* Level l's triangles follow the field's and the levels' before it. */
+        float distance = vec3_length(vec3_sub(at, view->camera));
+        int first = 0, tuft_indices = 3 * GRASS_TRIANGLES_PER_TUFT;
+        for (int level = 1; level < GRASS_LODS && !LAND_FULL_DETAIL &&
+                            distance > GRASS_LOD_START_M * (float)(level * level);
+             level++) {
+            first += grass_spot_count * tuft_indices;
+            tuft_indices = 3 * GRASS_COARSE_TRIANGLES_PER_TUFT(level + 1);
+        }
+        first += i * tuft_indices;
+        if (runs && firsts[runs - 1] + counts[runs - 1] == first) {
             counts[runs - 1] += tuft_indices;
         } else {
-            firsts[runs] = i * tuft_indices;
+            firsts[runs] = first;
             counts[runs++] = tuft_indices;
         }
     }
