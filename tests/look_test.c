@@ -15,7 +15,7 @@
 #define LOOK_MAX_SHOTS 32
 #define LOOK_WEATHER_POINTS 5           /* stills across each of the two beats */
 #define LOOK_MAX_STILLS (LOOK_MAX_SHOTS + 2 * LOOK_WEATHER_POINTS)
-#define LOOK_WHITEOUT_PALE_SHARE 0.85   /* of the upper half: no land, no sky, only driven snow */
+#define LOOK_WHITEOUT_PALE_SHARE 0.65   /* of the upper half: storm haze, little land or sky (a clear shot: 20-40 %) */
 
 static test_run run;
 
@@ -267,8 +267,9 @@ static void flight_shows_rock_faces(void **state)
     assert_true(checked >= 1);
 }
 
-/* The share of the upper half that is pale and grey: a whiteout leaves
- * no dark mountain, no blue sky, no sunlit rock there. */
+/* The share of the upper half that is light, greyish haze: a blizzard
+ * leaves no dark mountain, no blue sky, no sunlit rock there, only the
+ * storm's blue-grey air and its flakes. */
 static double look_pale_share(int i)
 {
     test_image image = look_load(i);
@@ -279,7 +280,7 @@ static double look_pale_share(int i)
             int hi = p[0] > p[1] ? p[0] : p[1], lo = p[0] < p[1] ? p[0] : p[1];
             hi = hi > p[2] ? hi : p[2];
             lo = lo < p[2] ? lo : p[2];
-            pale += look_luma(p) > 170 && hi - lo < 40;
+            pale += look_luma(p) > 140 && hi - lo < 50;
         }
     stbi_image_free(image.rgba);
     return pale / (image.width * image.height / 2.0);

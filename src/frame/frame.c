@@ -22,7 +22,7 @@
 #define SUN_COLOR vec3_make(3.2f, 2.24f, 1.34f)
 /* The --object studio: a plain white key light. */
 #define STUDIO_SUN_COLOR vec3_make(1.7f, 1.7f, 1.7f)
-#define BLIZZARD_FOG_COLOR vec3_make(0.86f, 0.88f, 0.91f)
+#define BLIZZARD_FOG_COLOR vec3_make(0.60f, 0.65f, 0.72f)
 #define BLIZZARD_FOG_FACTOR 14.0f
 
 
@@ -187,7 +187,8 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
     float t = (float)((double)time_us * 1e-6);
     render_clear(width, height);
     camera_pose camera = camera_pose_at(t);
-    /* A blizzard is a whiteout: thick fog the colour of driven snow. */
+    /* A blizzard: thick blue-grey storm air the white flakes show against,
+     * the sun dimmed behind it (a white fog read as plain open snow). */
     vec3 horizon = vec3_make(beat->sky_horizon[0], beat->sky_horizon[1], beat->sky_horizon[2]);
     horizon = vec3_lerp(horizon, BLIZZARD_FOG_COLOR, world->blizzard);
     render_frame frame = {
@@ -195,7 +196,7 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
         .target = camera.target,
         .fov_y = CAMERA_FOV_Y_RAD,
         .sun_direction = vec3_normalize(SUN_DIRECTION),
-        .sun_color = SUN_COLOR,
+        .sun_color = vec3_scale(SUN_COLOR, 1 - 0.6f * world->blizzard),
         .zenith = vec3_lerp(vec3_make(beat->sky_zenith[0], beat->sky_zenith[1], beat->sky_zenith[2]), horizon,
                             world->blizzard * 0.8f),
         .horizon = horizon,
