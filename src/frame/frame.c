@@ -188,7 +188,7 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
     render_clear(width, height);
     camera_pose camera = camera_pose_at(t);
     /* A blizzard: thick blue-grey storm air the white flakes show against,
-     * the sun dimmed behind it (a white fog read as plain open snow). */
+     * the sun dimmed behind it (a near-white fog read as plain open snow). */
     vec3 horizon = vec3_make(beat->sky_horizon[0], beat->sky_horizon[1], beat->sky_horizon[2]);
     horizon = vec3_lerp(horizon, BLIZZARD_FOG_COLOR, world->blizzard);
     render_frame frame = {
@@ -196,7 +196,7 @@ void frame_draw(const film_gpu *gpu, const film_world *world, int64_t time_us, i
         .target = camera.target,
         .fov_y = CAMERA_FOV_Y_RAD,
         .sun_direction = vec3_normalize(SUN_DIRECTION),
-        .sun_color = vec3_scale(SUN_COLOR, 1 - 0.6f * world->blizzard),
+        .sun_color = vec3_scale(SUN_COLOR, 1 - 0.4f * world->blizzard),
         .zenith = vec3_lerp(vec3_make(beat->sky_zenith[0], beat->sky_zenith[1], beat->sky_zenith[2]), horizon,
                             world->blizzard * 0.8f),
         .horizon = horizon,
