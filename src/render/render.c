@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "shaders.h"
+#include "sys/sys.h"
 #include "text/font.h"
 
 #define RENDER_SHADOW_DEPTH_M 600.0f   /* sun-space depth range of the map */
@@ -11,6 +12,15 @@
 
 /* One glyph quad: two triangles of position + atlas uv. */
 #define RENDER_FLOATS_PER_GLYPH (6 * 5)
+
+/* The dev build's switches for the tests, set in the environment:
+ * MM_NO_BLOOM=1 draws without the bloom, MM_SCENE_8BIT=1 as a GL without
+ * float render targets does. */
+#if MM_DEV
+#define RENDER_DEV_SWITCH(name) (sys_getenv(name) != 0)
+#else
+#define RENDER_DEV_SWITCH(name) false
+#endif
 
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
@@ -55,7 +65,7 @@ typedef struct render_overlay_uniforms {
 } render_overlay_uniforms;
 
 static struct {
-    GLuint lit_programs[RENDER_LIT_KINDS], lit_program /* the one in use */, depth_program, sky_program, points_program, glyph_program, overlay_program;
+    GLuint lit_programs[RENDER_LIT_KINDS], lit_program /* the one in use */, depth_program, sky_program, points_program, glyph_program, overlay_program, post_program;
     GLuint glyph_vertex_array, glyph_buffer;
     render_lit_uniforms lits[RENDER_LIT_KINDS];
     render_sky_uniforms sky;
@@ -65,6 +75,8 @@ static struct {
     GLint depth_view_projection, depth_model;
     text_renderer text;
     GLuint shadow_framebuffer, shadow_texture;
+    GLuint scene_framebuffer, scene_color, scene_depth;
+    int scene_width, scene_height;
     GLuint empty_vertex_array, points_vertex_array, points_buffer;
     GLuint white_texture_2d, white_texture_3d;
     render_frame frame;
@@ -118,6 +130,35 @@ static GLuint render_lit_program(int kind)
     return gfx_program(shader_lit_vs, source);
 }
 
+/* A texture for a framebuffer to draw into, left bound: filtered, and
+ * clamped at its edges (the bloom must not wrap round the picture). */
+static GLuint render_target_texture(GLint min_filter)
+{
+    GLuint texture;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+static void render_depth_image(int width, int height)
+{
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, width, height, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 0);
+}
+
+/* A framebuffer drawing into `texture`, left bound. */
+static GLuint render_framebuffer(GLenum attachment, GLuint texture)
+{
+    GLuint framebuffer;
+    glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture, 0);
+    return framebuffer;
+}
+
 bool render_init(void)
 {
     memset(&render, 0, sizeof render);
@@ -129,8 +170,9 @@ bool render_init(void)
     render.points_program = gfx_program(shader_points_vs, shader_points_fs);
     render.glyph_program = gfx_program(shader_glyph_vs, shader_glyph_fs);
     render.overlay_program = gfx_program(shader_overlay_vs, shader_overlay_fs);
+    render.post_program = gfx_program(shader_sky_vs, shader_post_fs);
     if (!lit || !render.depth_program || !render.sky_program || !render.points_program ||
-        !render.glyph_program || !render.overlay_program || !text_init(&render.text))
+        !render.glyph_program || !render.overlay_program || !render.post_program || !text_init(&render.text))
         return false;
     render_locations();
     render.depth_view_projection = glGetUniformLocation(render.depth_program, "u_view_projection");
@@ -141,25 +183,27 @@ bool render_init(void)
     render.white_texture_2d = gfx_texture_2d(1, 1, white);
     render.white_texture_3d = gfx_texture_3d(1, 1, 1, white);
 
-    glGenTextures(1, &render.shadow_texture);
-    glBindTexture(GL_TEXTURE_2D, render.shadow_texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, RENDER_SHADOW_MAP_SIZE, RENDER_SHADOW_MAP_SIZE, 0,
-                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 0);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    render.shadow_texture = render_target_texture(GL_LINEAR);
+    render_depth_image(RENDER_SHADOW_MAP_SIZE, RENDER_SHADOW_MAP_SIZE);
     /* Hardware depth comparison: linear filtering then blends the 0/1
      * results of neighbouring texels (soft shadow edges for free). */
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    glGenFramebuffers(1, &render.shadow_framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, render.shadow_framebuffer);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, render.shadow_texture, 0);
+    render.shadow_framebuffer = render_framebuffer(GL_DEPTH_ATTACHMENT, render.shadow_texture);
     const GLenum none = GL_NONE;
     glDrawBuffers(1, &none);
     glReadBuffer(GL_NONE);
     bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+
+    /* The scene target's images are made at the first frame's size
+     * (render_scene_target). Its colour is mipmapped: the bloom's blur. */
+    render.scene_depth = render_target_texture(GL_LINEAR);
+    render.scene_color = render_target_texture(GL_LINEAR_MIPMAP_NEAREST);
+    /* Alpha read as 1 has no light beyond white: nothing blooms. */
+    if (RENDER_DEV_SWITCH("MM_NO_BLOOM"))
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_A, GL_ONE);
+    render.scene_framebuffer = render_framebuffer(GL_COLOR_ATTACHMENT0, render.scene_color);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, render.scene_depth, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     glGenVertexArrays(1, &render.empty_vertex_array);
@@ -195,6 +239,10 @@ void render_free(void)
     glDeleteVertexArrays(1, &render.glyph_vertex_array);
     glDeleteFramebuffers(1, &render.shadow_framebuffer);
     glDeleteTextures(1, &render.shadow_texture);
+    glDeleteProgram(render.post_program);
+    glDeleteFramebuffers(1, &render.scene_framebuffer);
+    glDeleteTextures(1, &render.scene_color);
+    glDeleteTextures(1, &render.scene_depth);
     glDeleteTextures(1, &render.white_texture_2d);
     glDeleteTextures(1, &render.white_texture_3d);
     glDeleteBuffers(1, &render.points_buffer);
@@ -240,6 +288,33 @@ static void render_setup_sun(const render_frame *f)
     render.shadow_matrix = mat4_mul(to_texture, render.sun_view_projection);
 }
 
+/* The colour pass draws into the scene target, the size of the picture,
+ * and the post pass (post.fs.glsl) blooms it into the picture. The lit
+ * and sky shaders grade and tone-map the light as they draw, so what is
+ * see-through blends over what is behind it as it looks, and they store
+ * how far the light is beyond the curve's white in alpha above 1. Half
+ * floats keep that, where the GL renders into them (3.3 core always;
+ * WebGL2 with EXT_color_buffer_float, which Emscripten enables where the
+ * browser has it); else 8 bits clip it, and the picture is the same
+ * without the bloom. */
+static void render_scene_target(int width, int height)
+{
+    if (width == render.scene_width && height == render.scene_height)
+        return;
+    render.scene_width = width;
+    render.scene_height = height;
+    glBindTexture(GL_TEXTURE_2D, render.scene_depth);
+    render_depth_image(width, height);
+    glBindTexture(GL_TEXTURE_2D, render.scene_color);
+    glBindFramebuffer(GL_FRAMEBUFFER, render.scene_framebuffer);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_FLOAT, 0);
+#if MM_DEV || defined(__EMSCRIPTEN__)
+    /* 3.3 core must render into half floats; a browser need not. */
+    if (RENDER_DEV_SWITCH("MM_SCENE_8BIT") || glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, 0);
+#endif
+}
+
 void render_begin(const render_frame *frame)
 {
     render.frame = *frame;
@@ -249,6 +324,7 @@ void render_begin(const render_frame *frame)
                                       mat4_look_at(frame->eye, frame->target, vec3_make(0, 1, 0)));
     render_setup_sun(frame);
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &render.target_framebuffer);
+    render_scene_target(v->width, v->height);
 }
 
 /* Only the texels of the shadow map a visible point can read are drawn
@@ -350,14 +426,12 @@ void render_color_pass(void)
     const render_frame *f = &render.frame;
     render.pass = RENDER_PASS_COLOR;
     glDisable(GL_POLYGON_OFFSET_FILL);
-    glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)render.target_framebuffer);
-    glViewport(f->viewport.x, f->viewport.y, f->viewport.width, f->viewport.height);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(f->viewport.x, f->viewport.y, f->viewport.width, f->viewport.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, render.scene_framebuffer);
+    glViewport(0, 0, f->viewport.width, f->viewport.height);
+    glDisable(GL_SCISSOR_TEST);
     glClearColor(f->horizon.x, f->horizon.y, f->horizon.z, 1);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
     render.sky_pending = f->sky;
 
@@ -382,14 +456,24 @@ void render_color_pass(void)
     glBindTexture(GL_TEXTURE_2D, render.shadow_texture);
 }
 
+/* The scene, bloomed, into the picture's viewport of the framebuffer
+ * that was bound at render_begin. */
 void render_end(void)
 {
+    const gfx_viewport *v = &render.frame.viewport;
     render_draw_sky();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
+    glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)render.target_framebuffer);
+    glViewport(v->x, v->y, v->width, v->height);
     glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, render.scene_color);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glUseProgram(render.post_program);
+    glBindVertexArray(render.empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
 void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material *material)

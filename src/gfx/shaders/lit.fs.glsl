@@ -2,7 +2,8 @@
 // light where the sun does not reach, a little warm bounce from the snow,
 // glints on sunlit snow; height fog that takes the sun's colour towards
 // it; a filmic tone curve and the beat's colour grade. Light is summed in
-// linear terms (colours squared in, square root out).
+// linear terms (colours squared in, square root out); how far it is beyond
+// the curve's white goes into alpha above 1, for the bloom (post.fs.glsl).
 // Compiled three ways (render.c): plain; LIT_TEXTURED, with the 3-D detail
 // and the 2-D surface texture; LIT_TERRAIN, with the terrain's rock and
 // snow. A software rasteriser runs both sides of every branch, so what a
@@ -92,6 +93,7 @@ void main()
     float sun = max(facing, 0.0) * sun_visibility(v_shadow, 1.0 - abs(facing));
     // Sky light from above, the sun's bounce off the snow from below.
     vec3 color = albedo * (u_sun_color * (sun + 0.06 - 0.06 * normal.y) + SKY * (0.55 + 0.45 * normal.y));
+    vec3 glint = vec3(0.0);
 #ifdef LIT_TERRAIN
     // Glints: each 8 cm cell of sunlit snow has a tilted facet that flashes
     // when it mirrors the sun into the eye. The cell's random tilt is a
@@ -108,8 +110,9 @@ void main()
     mirror *= mirror;
     mirror *= mirror;
     mirror *= mirror;
-    color += u_sun_color * sun * mirror * mirror * step(0.6, tilt.z + 0.5) * (1.0 - rock) * 4.0
-           * clamp(2.0 - distance / 12.0, 0.0, 1.0);
+    glint = u_sun_color * sun * mirror * mirror * step(0.6, tilt.z + 0.5) * (1.0 - rock) * 4.0
+          * clamp(2.0 - distance / 12.0, 0.0, 1.0);
+    color += glint;
 #endif
 
     // Height fog, lit by the sun when looking towards it; the glow is the
@@ -120,11 +123,16 @@ void main()
     toward *= toward;
     vec3 air = u_horizon * u_horizon * (1.0 + u_sun_color * 0.2 * toward * toward);
     color = mix(color, air, fog) * u_grade;
+    // The glints count twice: they are too small to bloom by their light
+    // alone. Emissive and see-through surfaces have none (alpha is their
+    // opacity).
+    float opacity = v_color.a * u_tint.a;
+    float beyond = dot(max(color - 2.0, 0.0) + glint * 2.0, vec3(0.1)) * step(1.0, opacity) * (1.0 - u_unlit);
     // A filmic curve (a toe and a soft shoulder); emissive surfaces keep
     // their own colour, only fogged.
     color = color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14);
     // The curve greys the brights; winter light keeps its colours.
     color = max(mix(vec3(dot(color, vec3(0.3, 0.59, 0.11))), color, 1.45), 0.0);
     color = mix(color, mix(albedo, air, fog), u_unlit);
-    o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), v_color.a * u_tint.a);
+    o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), opacity + beyond);
 }

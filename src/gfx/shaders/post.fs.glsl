@@ -1,0 +1,25 @@
+// The bloom (drawn with sky.vs.glsl's full-screen triangle): light
+// scattered in the lens and the eye around what is brighter than white.
+// The scene target holds the picture, graded and tone-mapped, and in alpha
+// above 1 how far its light is beyond the tone curve's white (lit.fs.glsl),
+// in half floats; in 8 bits, where the GL cannot render into those, alpha
+// stops at 1 and the picture passes unchanged. The target's mipmaps are
+// the blur: each level a box filter of the one below, so the bloom costs a
+// few taps and a glint that moves by a pixel does not make it flicker.
+uniform sampler2D u_scene;
+in vec2 v_ndc;
+out vec4 o_color;
+
+vec4 stored(vec2 uv, float level)
+{
+    return textureLod(u_scene, uv, level);
+}
+
+void main()
+{
+    vec2 uv = v_ndc * 0.5 + 0.5;
+    // Blurred at four widths (2 to 16 pixels), the light beyond white
+    // glows in the colour around it.
+    vec4 glow = stored(uv, 1.0) + stored(uv, 2.0) + stored(uv, 3.0) + stored(uv, 4.0);
+    o_color = vec4(stored(uv, 0.0).rgb + glow.rgb * max(glow.a - 4.0, 0.0) * 0.03, 1.0);
+}
