@@ -18,8 +18,8 @@ vec4 stored(vec2 uv, float level)
 void main()
 {
     vec2 uv = v_ndc * 0.5 + 0.5;
-    // Blurred at four widths (2 to 16 pixels), the light beyond white
-    // glows in the colour around it.
-    vec4 glow = stored(uv, 1.0) + stored(uv, 2.0) + stored(uv, 3.0) + stored(uv, 4.0);
-    o_color = vec4(stored(uv, 0.0).rgb + glow.rgb * max(glow.a - 4.0, 0.0) * 0.03, 1.0);
+    // Blurred at two widths (4 and 16 pixels: each tap costs a software
+    // GL dearly), the light beyond white glows in the colour around it.
+    vec4 glow = stored(uv, 2.0) + stored(uv, 4.0);
+    o_color = vec4(stored(uv, 0.0).rgb + glow.rgb * max(glow.a - 2.0, 0.0) * 0.06, 1.0);
 }
