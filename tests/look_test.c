@@ -245,23 +245,21 @@ static void flight_shows_rock_faces(void **state)
 /* ---- the bloom (render.c's scene target and post.fs.glsl) */
 
 #define BLOOM_SWITCH_OFF "MM_NO_BLOOM"
-#define BLOOM_SWITCH_8BIT "MM_SCENE_8BIT"
 #define BLOOM_BRIGHT_LUMA 245       /* a light the bloom may glow around */
 #define BLOOM_REACH_PX 40           /* how far from it the glow may go */
 #define BLOOM_LIT_LEVELS 12         /* a pixel the glow brightens visibly */
 #define BLOOM_MIN_LIT_PIXELS 400    /* around the sun */
-/* Half floats and 8 bits round what is blended over them differently. */
-#define BLOOM_ROUNDING_LEVELS 2
+#define BLOOM_ROUNDING_LEVELS 2     /* what is blended rounds either way */
 
-/* The stills of `count` shots from `first`, NAME_I.png, with a dev switch
- * set in the environment the dev build runs in. */
-static void bloom_render(const char *name, const char *dev_switch, int first, int count)
+/* The stills of every shot, NAME_I.png, with a dev switch set in the
+ * environment the dev build runs in. */
+static void bloom_render(const char *name, const char *dev_switch)
 {
     double seconds[LOOK_MAX_SHOTS];
-    for (int i = 0; i < count; i++)
-        seconds[i] = shots[first + i].seconds;
+    for (int i = 0; i < shot_count; i++)
+        seconds[i] = shots[i].seconds;
     setenv(dev_switch, "1", 1);
-    test_render_stills(&run, LOOK_SIZE, name, seconds, count);
+    test_render_stills(&run, LOOK_SIZE, name, seconds, shot_count);
     unsetenv(dev_switch);
     if (run.status != 0)
         print_error("%s stills: status %d: %s\n", dev_switch, run.status, run.err);
@@ -274,8 +272,6 @@ static test_image bloom_load(const char *name, int i)
     assert_non_null(image.rgba);
     return image;
 }
-
-static int bloom_brightest_shot;    /* the outdoor shot the bloom lights most */
 
 /* Bright pixels of the image in a summed-area table: how many lie within
  * reach of (x, y) is four lookups. */
@@ -310,14 +306,14 @@ static void bloom_glows_around_the_sun_and_nowhere_else(void **state)
 {
     static int table[(640 + 1) * (360 + 1)];
     int most_lit = 0, far_changed = 0, darker = 0;
-    bloom_render("bloom_off", BLOOM_SWITCH_OFF, 0, shot_count);
+    bloom_render("bloom_off", BLOOM_SWITCH_OFF);
     for (int s = 0; s < shot_count; s++) {
         test_image off = bloom_load("bloom_off", s), on = look_load(s);
         assert_int_equal(off.width, on.width);
         assert_int_equal(off.height, on.height);
         assert_true((off.width + 1) * (off.height + 1) <= (int)(sizeof table / sizeof table[0]));
         bloom_bright_table(&off, table);
-        int lit = 0;
+        int lit = 0, far = far_changed;
         for (int y = 0; y < off.height; y++)
             for (int x = 0; x < off.width; x++) {
                 double gain = look_luma(test_pixel(&on, x, y)) - look_luma(test_pixel(&off, x, y));
@@ -325,42 +321,16 @@ static void bloom_glows_around_the_sun_and_nowhere_else(void **state)
                 lit += gain >= BLOOM_LIT_LEVELS;
                 far_changed += fabs(gain) > BLOOM_ROUNDING_LEVELS && !bloom_near_bright(&off, table, x, y);
             }
-        print_message("# %6.2f s bloom: %d pixels %d levels brighter\n", shots[s].seconds, lit, BLOOM_LIT_LEVELS);
-        if (lit > most_lit)
-            most_lit = lit, bloom_brightest_shot = s;
+        print_message("# %6.2f s bloom: %d pixels %d levels brighter, %d changed far from white\n", shots[s].seconds,
+                      lit, BLOOM_LIT_LEVELS, far_changed - far);
+        most_lit = lit > most_lit ? lit : most_lit;
         stbi_image_free(off.rgba);
         stbi_image_free(on.rgba);
     }
     assert_int_equal(darker, 0);
     assert_int_equal(far_changed, 0);
     assert_true(most_lit >= BLOOM_MIN_LIT_PIXELS);
-}
-
-/* A GL that cannot render into float targets (WebGL2 without
- * EXT_color_buffer_float) gets the same picture, only without the glow:
- * the shot the bloom lights most, through the 8-bit scene target. */
-static void without_float_targets_the_picture_is_the_same_without_bloom(void **state)
-{
-    int shot = bloom_brightest_shot;
-    bloom_render("bloom_8bit", BLOOM_SWITCH_8BIT, shot, 1);
-    test_image off = bloom_load("bloom_off", shot), eight = bloom_load("bloom_8bit", 0), on = look_load(shot);
-    int unlike_off = 0, unlike_on = 0;
-    for (int y = 0; y < off.height; y++)
-        for (int x = 0; x < off.width; x++)
-            for (int c = 0; c < 3; c++) {
-                int e = test_pixel(&eight, x, y)[c];
-                unlike_off += abs(e - test_pixel(&off, x, y)[c]) > BLOOM_ROUNDING_LEVELS;
-                unlike_on += abs(e - test_pixel(&on, x, y)[c]) > BLOOM_ROUNDING_LEVELS;
-            }
-    print_message("# %6.2f s 8-bit target: %d values unlike no bloom, %d unlike the bloom\n", shots[shot].seconds,
-                  unlike_off, unlike_on);
-    assert_int_equal(unlike_off, 0);
-    assert_true(unlike_on >= BLOOM_MIN_LIT_PIXELS);
-    stbi_image_free(off.rgba);
-    stbi_image_free(eight.rgba);
-    stbi_image_free(on.rgba);
     test_remove_stills("bloom_off", shot_count);
-    test_remove_stills("bloom_8bit", 1);
 }
 
 int main(void)
@@ -371,7 +341,6 @@ int main(void)
         cmocka_unit_test(outdoor_light_has_warm_sun_and_blue_shadows),
         cmocka_unit_test(flight_shows_rock_faces),
         cmocka_unit_test(bloom_glows_around_the_sun_and_nowhere_else),
-        cmocka_unit_test(without_float_targets_the_picture_is_the_same_without_bloom),
     };
     return cmocka_run_group_tests(tests, look_setup, look_teardown);
 }

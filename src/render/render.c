@@ -13,13 +13,12 @@
 /* One glyph quad: two triangles of position + atlas uv. */
 #define RENDER_FLOATS_PER_GLYPH (6 * 5)
 
-/* The dev build's switches for the tests, set in the environment:
- * MM_NO_BLOOM=1 draws without the bloom, MM_SCENE_8BIT=1 as a GL without
- * float render targets does. */
+/* The dev build draws without the bloom where MM_NO_BLOOM=1 is in the
+ * environment (the tests compare). */
 #if MM_DEV
-#define RENDER_DEV_SWITCH(name) (sys_getenv(name) != 0)
+#define RENDER_NO_BLOOM (sys_getenv("MM_NO_BLOOM") != 0)
 #else
-#define RENDER_DEV_SWITCH(name) false
+#define RENDER_NO_BLOOM false
 #endif
 
 typedef struct render_lit_uniforms {
@@ -199,9 +198,9 @@ bool render_init(void)
      * (render_scene_target). Its colour is mipmapped: the bloom's blur. */
     render.scene_depth = render_target_texture(GL_LINEAR);
     render.scene_color = render_target_texture(GL_LINEAR_MIPMAP_NEAREST);
-    /* Alpha read as 1 has no light beyond white: nothing blooms. */
-    if (RENDER_DEV_SWITCH("MM_NO_BLOOM"))
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_A, GL_ONE);
+    /* Alpha read as 0 has no light beyond white: nothing blooms. */
+    if (RENDER_NO_BLOOM)
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_A, GL_ZERO);
     render.scene_framebuffer = render_framebuffer(GL_COLOR_ATTACHMENT0, render.scene_color);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, render.scene_depth, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -292,11 +291,10 @@ static void render_setup_sun(const render_frame *f)
  * and the post pass (post.fs.glsl) blooms it into the picture. The lit
  * and sky shaders grade and tone-map the light as they draw, so what is
  * see-through blends over what is behind it as it looks, and they store
- * how far the light is beyond the curve's white in alpha above 1. Half
- * floats keep that, where the GL renders into them (3.3 core always;
- * WebGL2 with EXT_color_buffer_float, which Emscripten enables where the
- * browser has it); else 8 bits clip it, and the picture is the same
- * without the bloom. */
+ * how far the light is beyond the curve's white in alpha, which what is
+ * see-through leaves alone (render_blend). 8 bits: every GL renders into
+ * them (WebGL2 into floats only with EXT_color_buffer_float), and half
+ * floats made llvmpipe's colour pass a third slower. */
 static void render_scene_target(int width, int height)
 {
     if (width == render.scene_width && height == render.scene_height)
@@ -307,12 +305,7 @@ static void render_scene_target(int width, int height)
     render_depth_image(width, height);
     glBindTexture(GL_TEXTURE_2D, render.scene_color);
     glBindFramebuffer(GL_FRAMEBUFFER, render.scene_framebuffer);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_FLOAT, 0);
-#if MM_DEV || defined(__EMSCRIPTEN__)
-    /* 3.3 core must render into half floats; a browser need not. */
-    if (RENDER_DEV_SWITCH("MM_SCENE_8BIT") || glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, 0);
-#endif
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, 0);
 }
 
 void render_begin(const render_frame *frame)
@@ -429,7 +422,7 @@ void render_color_pass(void)
     glBindFramebuffer(GL_FRAMEBUFFER, render.scene_framebuffer);
     glViewport(0, 0, f->viewport.width, f->viewport.height);
     glDisable(GL_SCISSOR_TEST);
-    glClearColor(f->horizon.x, f->horizon.y, f->horizon.z, 1);
+    glClearColor(f->horizon.x, f->horizon.y, f->horizon.z, 0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -476,6 +469,15 @@ void render_end(void)
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+/* See-through things in the scene blend by their alpha and leave the
+ * target's alpha, the light beyond white of what is behind them, as it
+ * is. */
+static void render_blend(void)
+{
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+}
+
 void render_mesh(const gfx_mesh *mesh, const mat4 *model, const render_material *material)
 {
     const int first = 0;
@@ -517,8 +519,7 @@ void render_mesh_runs(const gfx_mesh *mesh, const int *firsts, const int *index_
     glBindTexture(GL_TEXTURE_2D, material->surface_texture ? material->surface_texture : render.white_texture_2d);
     bool blend = material->transparent;
     if (blend) {
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        render_blend();
         glDepthMask(GL_FALSE);
     }
     gfx_mesh_draw_runs(mesh, firsts, index_counts, count);
@@ -557,8 +558,7 @@ void render_points(const void *points, int stride, int count, const float rgba[4
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)count * stride, points, GL_STREAM_DRAW);
     glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, 0);
     glEnable(GL_PROGRAM_POINT_SIZE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    render_blend();
     glDepthMask(GL_FALSE);
     glDrawArrays(GL_POINTS, 0, count);
     glDepthMask(GL_TRUE);

@@ -17,5 +17,6 @@ void main()
     if (texelFetch(u_atlas, ivec2(v_uv * vec2(textureSize(u_atlas, 0))), 0).r < 0.5)
         discard;
     float fog = 1.0 - exp(-v_distance * u_fog_density);
-    o_color = vec4(mix(u_color.rgb, u_horizon, fog), u_color.a);
+    // Alpha 0: no light beyond white for the bloom (render.c).
+    o_color = vec4(mix(u_color.rgb, u_horizon, fog), 0.0);
 }

@@ -3,7 +3,7 @@
 // glints on sunlit snow; height fog that takes the sun's colour towards
 // it; a filmic tone curve and the beat's colour grade. Light is summed in
 // linear terms (colours squared in, square root out); how far it is beyond
-// the curve's white goes into alpha above 1, for the bloom (post.fs.glsl).
+// the curve's white goes into alpha, for the bloom (post.fs.glsl).
 // Compiled three ways (render.c): plain; LIT_TEXTURED, with the 3-D detail
 // and the 2-D surface texture; LIT_TERRAIN, with the terrain's rock and
 // snow. A software rasteriser runs both sides of every branch, so what a
@@ -123,16 +123,19 @@ void main()
     toward *= toward;
     vec3 air = u_horizon * u_horizon * (1.0 + u_sun_color * 0.2 * toward * toward);
     color = mix(color, air, fog) * u_grade;
-    // The glints count twice: they are too small to bloom by their light
-    // alone. Emissive and see-through surfaces have none (alpha is their
-    // opacity).
+    // Light beyond the curve's white, for the bloom: the glints count
+    // thrice (they are too small to bloom by their light alone), emissive
+    // surfaces none.
     float opacity = v_color.a * u_tint.a;
-    float beyond = dot(max(color - 2.0, 0.0) + glint * 2.0, vec3(0.1)) * step(1.0, opacity) * (1.0 - u_unlit);
+    float beyond = dot(max(color + glint * 2.0 - 3.0, 0.0), vec3(0.1)) * (1.0 - u_unlit);
     // A filmic curve (a toe and a soft shoulder); emissive surfaces keep
     // their own colour, only fogged.
     color = color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14);
     // The curve greys the brights; winter light keeps its colours.
     color = max(mix(vec3(dot(color, vec3(0.3, 0.59, 0.11))), color, 1.45), 0.0);
     color = mix(color, mix(albedo, air, fog), u_unlit);
-    o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), opacity + beyond);
+    // A see-through surface blends by its opacity and leaves the alpha
+    // behind it as it is (render.c); an opaque one stores an eighth of the
+    // light beyond white there.
+    o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), opacity < 0.9 ? opacity : beyond * 0.125);
 }

@@ -1,11 +1,10 @@
 // The bloom (drawn with sky.vs.glsl's full-screen triangle): light
 // scattered in the lens and the eye around what is brighter than white.
 // The scene target holds the picture, graded and tone-mapped, and in alpha
-// above 1 how far its light is beyond the tone curve's white (lit.fs.glsl),
-// in half floats; in 8 bits, where the GL cannot render into those, alpha
-// stops at 1 and the picture passes unchanged. The target's mipmaps are
-// the blur: each level a box filter of the one below, so the bloom costs a
-// few taps and a glint that moves by a pixel does not make it flicker.
+// an eighth of how far its light is beyond the tone curve's white
+// (lit.fs.glsl). Its mipmaps are the blur: each level a box filter of the
+// one below, so the bloom costs a few taps and a glint that moves by a
+// pixel does not make it flicker.
 uniform sampler2D u_scene;
 in vec2 v_ndc;
 out vec4 o_color;
@@ -21,5 +20,5 @@ void main()
     // Blurred at two widths (4 and 16 pixels: each tap costs a software
     // GL dearly), the light beyond white glows in the colour around it.
     vec4 glow = stored(uv, 2.0) + stored(uv, 4.0);
-    o_color = vec4(stored(uv, 0.0).rgb + glow.rgb * max(glow.a - 2.0, 0.0) * 0.06, 1.0);
+    o_color = vec4(stored(uv, 0.0).rgb + glow.rgb * glow.a * 0.48, 1.0);
 }

@@ -2,7 +2,7 @@
 // disc and a glow. The glow is the lit shader's fog in-scattering, and the
 // horizon its fog colour, so distant ground melts into the sky instead of
 // ending at a seam; the same tone curve and grade follow, and the same
-// light beyond white in alpha above 1.
+// light beyond white in alpha.
 uniform vec3 u_ray_forward;   // camera forward
 uniform vec3 u_ray_right;     // camera right * tan(fov_x / 2)
 uniform vec3 u_ray_up;        // camera up * tan(fov_y / 2)
@@ -29,9 +29,9 @@ void main()
     halo *= halo;
     color += u_horizon * u_horizon * u_sun_color * (0.2 * sun + 0.3 * halo + 12.0 * disc);
     color *= u_grade;
-    float beyond = dot(max(color - 2.0, 0.0), vec3(0.1));
+    float beyond = dot(max(color - 3.0, 0.0), vec3(0.1));
     color = color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14);
     // The curve greys the brights; winter light keeps its colours.
     color = max(mix(vec3(dot(color, vec3(0.3, 0.59, 0.11))), color, 1.45), 0.0);
-    o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), 1.0 + beyond);
+    o_color = vec4(sqrt(clamp(color, 0.0, 1.0)), beyond * 0.125);
 }
