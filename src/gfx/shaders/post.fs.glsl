@@ -20,5 +20,7 @@ void main()
     // Blurred at two widths (4 and 16 pixels: each tap costs a software
     // GL dearly), the light beyond white glows in the colour around it.
     vec4 glow = stored(uv, 2.0) + stored(uv, 4.0);
-    o_color = vec4(stored(uv, 0.0).rgb + glow.rgb * glow.a * 0.48, 1.0);
+    // The picture's own texel, unfiltered: the cheaper read on a software GL.
+    vec3 picture = texelFetch(u_scene, ivec2(uv * vec2(textureSize(u_scene, 0))), 0).rgb;
+    o_color = vec4(picture + glow.rgb * glow.a * 0.48, 1.0);
 }
