@@ -301,6 +301,97 @@ static void the_blizzard_covers_the_journey_and_not_the_wilderness(void **state)
     assert_int_equal(failures, 0);
 }
 
+/* ---- the bloom (render.c's scene target and post.fs.glsl) */
+
+#define BLOOM_SWITCH_OFF "MM_NO_BLOOM"
+#define BLOOM_BRIGHT_LUMA 245       /* a light the bloom may glow around */
+#define BLOOM_REACH_PX 40           /* how far from it the glow may go */
+#define BLOOM_LIT_LEVELS 12         /* a pixel the glow brightens visibly */
+#define BLOOM_MIN_LIT_PIXELS 400    /* around the sun */
+#define BLOOM_ROUNDING_LEVELS 2     /* what is blended rounds either way */
+
+/* The stills of every shot, NAME_I.png, with a dev switch set in the
+ * environment the dev build runs in. */
+static void bloom_render(const char *name, const char *dev_switch)
+{
+    double seconds[LOOK_MAX_SHOTS];
+    for (int i = 0; i < shot_count; i++)
+        seconds[i] = shots[i].seconds;
+    setenv(dev_switch, "1", 1);
+    test_render_stills(&run, LOOK_SIZE, name, seconds, shot_count);
+    unsetenv(dev_switch);
+    if (run.status != 0)
+        print_error("%s stills: status %d: %s\n", dev_switch, run.status, run.err);
+    assert_int_equal(run.status, 0);
+}
+
+static test_image bloom_load(const char *name, int i)
+{
+    test_image image = test_load_png(test_still_path(name, i));
+    assert_non_null(image.rgba);
+    return image;
+}
+
+/* Bright pixels of the image in a summed-area table: how many lie within
+ * reach of (x, y) is four lookups. */
+static void bloom_bright_table(const test_image *image, int *table)
+{
+    int w = image->width + 1;
+    for (int x = 0; x < w; x++)
+        table[x] = 0;
+    for (int y = 0; y < image->height; y++) {
+        int row = 0;
+        table[(y + 1) * w] = 0;
+        for (int x = 0; x < image->width; x++) {
+            row += look_luma(test_pixel(image, x, y)) >= BLOOM_BRIGHT_LUMA;
+            table[(y + 1) * w + x + 1] = table[y * w + x + 1] + row;
+        }
+    }
+}
+
+static bool bloom_near_bright(const test_image *image, const int *table, int x, int y)
+{
+    int w = image->width + 1, r = BLOOM_REACH_PX;
+    int x0 = x - r < 0 ? 0 : x - r, y0 = y - r < 0 ? 0 : y - r;
+    int x1 = x + r + 1 > image->width ? image->width : x + r + 1;
+    int y1 = y + r + 1 > image->height ? image->height : y + r + 1;
+    return table[y1 * w + x1] - table[y0 * w + x1] - table[y1 * w + x0] + table[y0 * w + x0] > 0;
+}
+
+/* With the bloom switched off, each outdoor still is the same picture
+ * without the glow: the bloom only adds light, only within reach of what
+ * is white already, and around the sun it adds much. */
+static void bloom_glows_around_the_sun_and_nowhere_else(void **state)
+{
+    static int table[(640 + 1) * (360 + 1)];
+    int most_lit = 0, far_changed = 0, darker = 0;
+    bloom_render("bloom_off", BLOOM_SWITCH_OFF);
+    for (int s = 0; s < shot_count; s++) {
+        test_image off = bloom_load("bloom_off", s), on = look_load(s);
+        assert_int_equal(off.width, on.width);
+        assert_int_equal(off.height, on.height);
+        assert_true((off.width + 1) * (off.height + 1) <= (int)(sizeof table / sizeof table[0]));
+        bloom_bright_table(&off, table);
+        int lit = 0, far = far_changed;
+        for (int y = 0; y < off.height; y++)
+            for (int x = 0; x < off.width; x++) {
+                double gain = look_luma(test_pixel(&on, x, y)) - look_luma(test_pixel(&off, x, y));
+                darker += gain < -BLOOM_ROUNDING_LEVELS;
+                lit += gain >= BLOOM_LIT_LEVELS;
+                far_changed += fabs(gain) > BLOOM_ROUNDING_LEVELS && !bloom_near_bright(&off, table, x, y);
+            }
+        print_message("# %6.2f s bloom: %d pixels %d levels brighter, %d changed far from white\n", shots[s].seconds,
+                      lit, BLOOM_LIT_LEVELS, far_changed - far);
+        most_lit = lit > most_lit ? lit : most_lit;
+        stbi_image_free(off.rgba);
+        stbi_image_free(on.rgba);
+    }
+    assert_int_equal(darker, 0);
+    assert_int_equal(far_changed, 0);
+    assert_true(most_lit >= BLOOM_MIN_LIT_PIXELS);
+    test_remove_stills("bloom_off", shot_count);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -309,6 +400,7 @@ int main(void)
         cmocka_unit_test(outdoor_light_has_warm_sun_and_blue_shadows),
         cmocka_unit_test(flight_shows_rock_faces),
         cmocka_unit_test(the_blizzard_covers_the_journey_and_not_the_wilderness),
+        cmocka_unit_test(bloom_glows_around_the_sun_and_nowhere_else),
     };
     return cmocka_run_group_tests(tests, look_setup, look_teardown);
 }
