@@ -4,7 +4,7 @@
 
 #include <math.h>
 #if MM_DEV
-#include <stdlib.h>
+#include "sys/sys.h"
 #endif
 
 #include "scene/bush.h"
@@ -36,7 +36,7 @@
 /* The dev build draws everything at full detail when MM_FULL_DETAIL is
  * set: the reference the level of detail is compared with. */
 #if MM_DEV
-#define LAND_FULL_DETAIL (getenv("MM_FULL_DETAIL") != 0)
+#define LAND_FULL_DETAIL (sys_getenv("MM_FULL_DETAIL") != 0)
 #else
 #define LAND_FULL_DETAIL 0
 #endif
