@@ -201,10 +201,23 @@ $(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel
 		-R .gnu.hash.unused -R .eh_frame -R .eh_frame_hdr -o $@ $@.full
 	sh tools/pack/drop_sections.sh $@
 
-# The packed release: a POSIX sh stub followed by the LZMA stream.
-$(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf tools/pack/stub.sh tools/pack/pack.sh tools/pack/size_report.sh \
-		tools/pack/size_modules.sh tools/pack/size_report_start.sh $(SIZE_BUDGET)
-	sh tools/pack/pack.sh $< $@
+# The release's packer (tools/pack/cm/): cm_pack runs here; cm_unpack, a
+# program without the C library, travels in the release behind the stub.
+CM_DIR := tools/pack/cm
+$(BUILD)/tools/cm_pack: $(CM_DIR)/cm_pack.c $(CM_DIR)/cm_model.h
+	@mkdir -p $(@D)
+	$(CC) $(STD) $(WARN) -O2 -o $@ $<
+$(BUILD)/rel/cm_unpack: $(CM_DIR)/cm_unpack.c $(CM_DIR)/cm_model.h $(CM_DIR)/cm_unpack.ld tools/pack/drop_sections.sh
+	@mkdir -p $(@D)
+	$(CC) $(STD) $(WARN) -Oz -static -nostdlib -ffreestanding -fno-pie -no-pie -fno-stack-protector \
+		-fno-asynchronous-unwind-tables -fno-ident -Wl,--build-id=none -Wl,-T,$(CM_DIR)/cm_unpack.ld -o $@.full $<
+	strip -s -o $@ $@.full
+	sh tools/pack/drop_sections.sh $@
+
+# The packed release: a POSIX sh stub, the unpacker and the compressed ELF.
+$(BUILD)/missing-mesh: $(BUILD)/rel/missing-mesh.elf $(BUILD)/tools/cm_pack $(BUILD)/rel/cm_unpack tools/pack/stub.sh \
+		tools/pack/pack.sh tools/pack/size_report.sh tools/pack/size_modules.sh tools/pack/size_report_start.sh $(SIZE_BUDGET)
+	sh tools/pack/pack.sh $(BUILD)/tools/cm_pack $(BUILD)/rel/cm_unpack $< $@
 	sh tools/pack/size_report.sh $@ $< $<.full $(SIZE_LIMIT) $(REL_OBJ)
 
 # Both releases: the gate covers both (Windows needs mingw-w64; plain `make`

@@ -1,9 +1,8 @@
 /* What the unpacked release asks of the system it lands on: glibc symbols
  * no newer than GLIBC_2.17 (2012), SDL2 functions (imported or looked up by
  * name) that SDL 2.0.8 (2018) already had, and no library beyond libc, libm and libSDL2 (libGL comes
- * through SDL's loader). The program is unpacked the way the stub does it,
- * from the line its `tail -n +N` names, with the xz options its decoding
- * line gives. */
+ * through SDL's loader). The program is unpacked the way the stub does it:
+ * the unpacker from the byte its `tail -c +N` names, run on itself. */
 #include "test_util.h"
 
 #define GLIBC_MAJOR_LIMIT 2
@@ -17,10 +16,9 @@ static int unpack(void **state)
 {
     snprintf(elf_path, sizeof elf_path, "%s/unpacked", test_scratch_dir());
     test_run_command(&run,
-                     "r=%s/missing-mesh; n=$(sed -n 's/.*tail -n +\\([0-9]*\\).*/\\1/p' \"$r\" | head -n 1); "
-                     "o=$(sed -n 's/.*|xz -d \\(.*\\) >\"$f\".*/\\1/p' \"$r\" | head -n 1); "
-                     "tail -n +$n \"$r\" | xz -dc $o >%s",
-                     test_build_dir(), elf_path);
+                     "r=%s/missing-mesh; n=$(sed -n 's/.*tail -c +\\([0-9]*\\).*/\\1/p' \"$r\" | head -n 1); "
+                     "u=%s.u; tail -c +$n \"$r\" >\"$u\" && chmod 700 \"$u\" && \"$u\" <\"$u\" >%s; s=$?; rm -f \"$u\"; exit $s",
+                     test_build_dir(), elf_path, elf_path);
     static char head[8];
     test_read_file(elf_path, head, 5);
     return run.status == 0 && !memcmp(head, "\177ELF", 4) ? 0 : -1;

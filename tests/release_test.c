@@ -1,7 +1,8 @@
 /* The packed release as a party organiser meets it: at most 65,536 bytes,
  * runs under dash, plays the film at its real pace and exits 0, says so in
  * one line when there is no display (none at all, or a DISPLAY with no
- * server behind it), when xz or SDL2 is missing, ends on SIGTERM with
+ * server behind it), when SDL2 is missing or the file is damaged, needs
+ * no unpacking tool beyond the shell's (no xz), ends on SIGTERM with
  * status 143 as shells report it, and unpacks past a noexec /tmp without
  * leaving files behind. tests/quit_test.c times every way to quit.
  *
@@ -134,24 +135,51 @@ static void a_video_driver_named_by_the_user_is_honoured(void **state)
     assert_null(strstr(run.err, "no display"));
 }
 
-static void without_xz_it_says_so_once(void **state)
+static void it_needs_no_tool_beyond_the_shell_utilities(void **state)
 {
-    /* A PATH with the shell tools the stub uses, but no xz or lzcat. */
+    /* A PATH with the shell tools the stub uses, and no xz: the program
+     * unpacks and runs as far as its own display check. */
     char bin[512];
     snprintf(bin, sizeof bin, "%s/bin", test_scratch_dir());
     static test_run setup_run;
-    test_run_command(&setup_run,
-                     "mkdir -p %s && for t in tail mktemp chmod rm cat; do ln -sf \"$(command -v $t)\" %s/; done",
+    test_run_command(&setup_run, "mkdir -p %s && for t in tail mktemp chmod rm; do ln -sf \"$(command -v $t)\" %s/; done",
                      bin, bin);
     assert_int_equal(setup_run.status, 0);
-    test_run_command(&run, STUB_ENV " PATH=%s %s %s", test_unpack_dir(), bin, "/bin/dash", test_release_path());
+    test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " STUB_ENV " PATH=%s %s %s",
+                     test_unpack_dir(), bin, "/bin/dash", test_release_path());
     test_run_command(&setup_run, "rm -rf %s", bin);
     assert_int_equal(run.status, 1);
     assert_int_equal(test_count_lines(run.err), 1);
-    assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
-    assert_non_null(strstr(run.err, "xz"));
-    assert_null(strstr(run.err, "not found"));
+    assert_non_null(strstr(run.err, "no display"));
     assert_int_equal(entries_in(test_unpack_dir()), 0);
+}
+
+/* A download cut short, or one with bytes added at its end. */
+static void damaged_release_says_so_in_one_line(const char *damage)
+{
+    char copy[512];
+    snprintf(copy, sizeof copy, "%s/damaged", test_scratch_dir());
+    static test_run setup_run;
+    test_run_command(&setup_run, "cp %s %s && %s %s", test_release_path(), copy, damage, copy);
+    assert_int_equal(setup_run.status, 0);
+    test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " STUB_ENV " dash %s",
+                     test_unpack_dir(), copy);
+    remove(copy);
+    assert_int_equal(run.status, 1);
+    assert_int_equal(test_count_lines(run.err), 1);
+    assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
+    assert_non_null(strstr(run.err, "damaged"));
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
+}
+
+static void a_release_cut_short_says_it_is_damaged(void **state)
+{
+    damaged_release_says_so_in_one_line("truncate -s -100");
+}
+
+static void a_release_with_bytes_added_says_it_is_damaged(void **state)
+{
+    damaged_release_says_so_in_one_line("echo more >>");
 }
 
 static void without_sdl2_it_says_so_in_one_line(void **state)
@@ -205,7 +233,9 @@ int main(void)
         cmocka_unit_test(sigterm_quits_the_release_at_once),
         cmocka_unit_test(a_display_with_no_server_is_no_display),
         cmocka_unit_test(a_video_driver_named_by_the_user_is_honoured),
-        cmocka_unit_test(without_xz_it_says_so_once),
+        cmocka_unit_test(it_needs_no_tool_beyond_the_shell_utilities),
+        cmocka_unit_test(a_release_cut_short_says_it_is_damaged),
+        cmocka_unit_test(a_release_with_bytes_added_says_it_is_damaged),
         cmocka_unit_test(without_sdl2_it_says_so_in_one_line),
         cmocka_unit_test(release_unpacks_past_a_noexec_temporary_directory),
     };

@@ -142,7 +142,8 @@ static void windows_packed_costs_per_module_add_up_to_the_packed_size(void **sta
 }
 
 /* The stub's row is the shell script a user's sh reads: every byte before
- * the line where its `tail -n +N` starts the payload. */
+ * the one where its `tail -c +N` starts the unpacker; the unpacker's row is
+ * the unpacker's length. */
 static void report_counts_the_whole_stub(void **state)
 {
     const char *build = test_build_dir();
@@ -154,11 +155,17 @@ static void report_counts_the_whole_stub(void **state)
     assert_non_null(row);
     long reported = atol(row + strlen("shell stub"));
     static test_run script;
-    test_run_command(&script, "n=$(sed -n 's/.*tail -n +\\([0-9]*\\).*/\\1/p' %s | head -n 1); head -n $((n - 1)) %s | wc -c",
+    test_run_command(&script, "n=$(sed -n 's/.*tail -c +\\([0-9]*\\).*/\\1/p' %s | head -n 1); head -c $((n - 1)) %s | wc -c",
                      packed, packed);
     assert_int_equal(script.status, 0);
     assert_true(atol(script.out) > 100);
     assert_int_equal(reported, atol(script.out));
+    row = strstr(run.out, "  unpacker");
+    assert_non_null(row);
+    char unpacker[512];
+    snprintf(unpacker, sizeof unpacker, "%s/rel/cm_unpack", build);
+    assert_int_equal(atol(row + strlen("  unpacker")), file_bytes(unpacker));
+    assert_true(file_bytes(unpacker) > 100);
 }
 
 int main(void)

@@ -1,40 +1,39 @@
 #!/bin/sh
-# pack.sh ELF OUT — makes the self-unpacking release: stub.sh (comments
-# stripped) followed by ELF compressed as a raw LZMA stream, which lzcat or
-# xz reads given the same filter options (the stub's @XZ_FORMAT@).
-# pack.sh --compress FILE — writes FILE's stream alone to stdout, the same
-# way (size_report.sh measures with it).
+# pack.sh CM_PACK UNPACKER ELF OUT — makes the self-unpacking release:
+# stub.sh (comments stripped), then UNPACKER (cm_unpack, a program of its
+# own), then ELF compressed by CM_PACK (cm_pack, the context-mixing model of
+# tools/pack/cm/). The stub copies the unpacker and the stream behind it to
+# a file, runs it on itself, and the unpacker writes the program.
+# pack.sh --compress CM_PACK FILE — writes FILE's stream alone to stdout, the
+# same way (size_report.sh measures with it).
+#
+# Measured on the release ELF (issue 12): the model's stream is 3,584 bytes
+# smaller than xz's best raw LZMA with the x86 filter (45,756 -> 42,172);
+# the unpacker costs about 2,500 of them back, and the stub no longer
+# needs xz.
 set -eu
-# Measured on the release ELF (size report, issue 12): the x86 branch filter
-# turns relative call targets into absolute ones that repeat (-940 bytes); a
-# raw stream carries no header, and its options cost fewer bytes in the stub
-# than the .xz container's; lc=4 (literal context from the whole previous
-# byte) with lp=pb=0 suits code mixed with tables. Preset 9e is the slowest.
-lzma=lc=4,pb=0
-# The decoder needs no preset (any dictionary larger than the ELF will do)
-# and lp is 0 by default; the stub carries these options, so short spellings.
-format="-Fraw --x86 --lzma1=$lzma"
-# A 1 MiB dictionary, larger than the ELF, compresses as well as preset 9e's 64 MiB
-# and needs a hundredth of the memory.
-# The match finder and the length at which it stops looking for a longer
-# match, measured over bt2/bt3/bt4 and nice 48..273 on the release ELF: the
-# two-byte hash with 128 finds a few better matches (-70 against bt3 with
-# preset 9e's 273; the best pair moves by tens of bytes as the code changes).
-compress() { xz -Fraw --x86 --lzma1=preset=9e,$lzma,dict=1MiB,mf=bt2,nice=128 -c "$1"; }
 if [ "$1" = --compress ]; then
-    compress "$2"
-    exit
+    exec "$2" "$3"
 fi
-elf=$1
-out=$2
+cm_pack=$1
+unpacker=$2
+elf=$3
+out=$4
 here=$(dirname "$0")
 tmp="$out.tmp"
-grep -q '@XZ_FORMAT@' "$here/stub.sh" || { echo "pack.sh: stub.sh has no @XZ_FORMAT@" >&2; exit 1; }
+grep -q '@SKIP@' "$here/stub.sh" || { echo "pack.sh: stub.sh has no @SKIP@" >&2; exit 1; }
 # Keep the #! line, drop comment lines and leading blanks.
 sed -e '1!{/^[[:space:]]*#/d;}' -e 's/^[[:space:]]*//' "$here/stub.sh" >"$tmp.stub"
-skip=$(($(wc -l <"$tmp.stub") + 1))
-sed -e "s/@SKIP@/$skip/" -e "s/@XZ_FORMAT@/$format/" "$tmp.stub" >"$tmp"
+# @SKIP@ is the unpacker's first byte, counted from 1 as `tail -c +N` does;
+# the number's own digits are part of the stub, so try lengths until one fits.
+bytes=$(($(wc -c <"$tmp.stub") - 6))
+skip=$((bytes + 1))
+while [ $((bytes + ${#skip} + 1)) -ne "$skip" ]; do
+    skip=$((bytes + ${#skip} + 1))
+done
+sed -e "s/@SKIP@/$skip/" "$tmp.stub" >"$tmp"
 rm -f "$tmp.stub"
-compress "$elf" >>"$tmp"
+cat "$unpacker" >>"$tmp"
+"$cm_pack" "$elf" >>"$tmp"
 chmod 755 "$tmp"
 mv "$tmp" "$out"

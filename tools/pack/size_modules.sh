@@ -1,5 +1,5 @@
 #!/bin/sh
-# size_modules.sh WORK BINARY STUB_NAME STUB_BYTES — the part of the size
+# size_modules.sh WORK BINARY STUB_NAME STUB_BYTES COMPRESS — the part of the size
 # report that the Linux and Windows releases share (size_report.sh,
 # size_report_windows.sh): gives every byte of BINARY to one module and one
 # kind, prices each module packed, and prints the tables by kind and by
@@ -17,13 +17,15 @@
 # shell stub, UPX's loader). Kinds: code, shaders, text, rodata (other
 # read-only tables and strings), data (writable), imports, format.
 # Packed cost: the bytes are regrouped by module in the order they first
-# appear and compressed as pack.sh does, a module at a time; a module's cost
-# is how much its bytes add to what comes before it.
+# appear and compressed by the release's packer (COMPRESS FILE writes FILE
+# compressed to standard output), a module at a time; a module's cost is
+# how much its bytes add to what comes before it.
 set -eu
 work=$1
 elf=$2
 stub_name=$3
 stub_bytes=$4
+compress=$5
 here=$(dirname "$0")
 elf_bytes=$(wc -c <"$elf")
 # One line per run of bytes: file offset, length, module, kind. Addresses
@@ -165,7 +167,7 @@ while read -r module kind; do
             dd if="$elf" iflag=skip_bytes,count_bytes skip="$offset" count="$length" bs=65536 2>/dev/null
         done >>"$work/regrouped"
     raw=$(awk -v m="$module" -v k="$kind" '$3 == m && $4 == k { s += $2 } END { print s + 0 }' "$work/ranges")
-    prefix=$(sh "$here/pack.sh" --compress "$work/regrouped" | wc -c)
+    prefix=$($compress "$work/regrouped" | wc -c)
     echo "$module $kind $raw $prefix"
 done <"$work/groups" >"$work/costs"
 

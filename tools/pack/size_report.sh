@@ -16,20 +16,26 @@
 #   the rest       (headers, dynamic imports, alignment) to "(format)",
 #                  the C runtime's start-up code to "(crt)".
 # Packed cost: the bytes are regrouped by module in the order they first
-# appear and compressed exactly as pack.sh does, a module at a time; a
+# appear and compressed exactly as pack.sh does (the "(stub)" row is the
+# shell stub and the unpacker), a module at a time; a
 # module's cost is how much its bytes add to what comes before it. The costs
 # add up to the compressed regrouped ELF, within a few percent of the real
 # payload.
+# The packer's two programs are the build's: ELF's folder holds cm_unpack,
+# the folder beside it (tools/) cm_pack.
 set -eu
 here=$(dirname "$0")
 . "$here/size_report_start.sh"
 elf=$binary
+cm_pack="$(dirname "$elf")/../tools/cm_pack"
+unpacker="$(dirname "$elf")/cm_unpack"
 
 packed_bytes=$(wc -c <"$packed")
 elf_bytes=$(wc -c <"$elf")
-# The stub is whatever precedes the payload, which pack.sh makes the same
-# way every time.
-stub_bytes=$((packed_bytes - $(sh "$here/pack.sh" --compress "$elf" | wc -c)))
+# The stub and the unpacker are whatever precedes the payload, which
+# pack.sh makes the same way every time.
+stub_bytes=$((packed_bytes - $(sh "$here/pack.sh" --compress "$cm_pack" "$elf" | wc -c)))
+unpacker_bytes=$(wc -c <"$unpacker")
 
 # Sections that hold the program's own bytes: name, address, offset, size.
 # ELF has no section table left (drop_sections.sh); FULL has the same loaded
@@ -42,11 +48,12 @@ size_tables gcc-nm objdump "$elf" "rodata|data" "$@"
 
 echo "== release size report"
 printf '  %-34s %8d bytes\n' "packed (build/missing-mesh)" "$packed_bytes"
-printf '  %-34s %8d bytes\n' "  shell stub" "$stub_bytes"
-printf '  %-34s %8d bytes\n' "  LZMA payload" "$((packed_bytes - stub_bytes))"
+printf '  %-34s %8d bytes\n' "  shell stub" "$((stub_bytes - unpacker_bytes))"
+printf '  %-34s %8d bytes\n' "  unpacker" "$unpacker_bytes"
+printf '  %-34s %8d bytes\n' "  compressed program" "$((packed_bytes - stub_bytes))"
 printf '  %-34s %8d bytes\n' "raw ELF (stripped)" "$elf_bytes"
 printf '  %-34s %8d bytes  (%d%% of the limit used)\n' "limit" "$limit" "$((packed_bytes * 100 / limit))"
-sh "$here/size_modules.sh" "$work" "$elf" "(stub)" "$stub_bytes"
+sh "$here/size_modules.sh" "$work" "$elf" "(stub)" "$stub_bytes" "$cm_pack"
 
 if [ "$packed_bytes" -gt "$limit" ]; then
     echo "size gate: $packed is $packed_bytes bytes, over the $limit-byte limit" >&2

@@ -8,8 +8,8 @@
 # byte of RAW goes to one module and kind as in the Linux report
 # (size_modules.sh); a PE's own parts are "(imports)" (.idata) and
 # "(format)" (headers, unwind tables, alignment to 512-byte file sectors).
-# Packed cost: UPX's LZMA is priced with pack.sh's (within a few percent:
-# the same algorithm, other settings); the "(upx)" row is what UPX adds
+# Packed cost: UPX's LZMA is priced with pack_windows.sh --price (within a
+# few percent: the same algorithm, other settings); the "(upx)" row is what UPX adds
 # around its compressed stream (its loader, headers and imports), the packed
 # size less the stream's length as UPX's own header records it.
 set -eu
@@ -55,7 +55,7 @@ printf '  %-34s %8d bytes\n' "  UPX loader, headers, imports" "$upx_bytes"
 printf '  %-34s %8d bytes\n' "  UPX's LZMA stream" "$stream_bytes"
 printf '  %-34s %8d bytes\n' "raw exe (stripped)" "$raw_bytes"
 printf '  %-34s %8d bytes  (%d%% of the limit used)\n' "limit" "$limit" "$((packed_bytes * 100 / limit))"
-sh "$here/size_modules.sh" "$work" "$raw" "(upx)" "$upx_bytes"
+sh "$here/size_modules.sh" "$work" "$raw" "(upx)" "$upx_bytes" "sh $here/pack_windows.sh --price"
 
 if [ "$packed_bytes" -gt "$limit" ]; then
     echo "size gate: $packed is $packed_bytes bytes, over the $limit-byte limit" >&2
