@@ -36,6 +36,22 @@ static void packed_release_fits_in_64_kib(void **state)
     assert_true(info.st_mode & S_IXUSR);
 }
 
+/* What the stub unpacks is the program the build linked, byte for byte: the
+ * packer's model (tools/pack/cm/) predicts alike in cm_pack and in the
+ * unpacker, or this differs. */
+static void the_stub_unpacks_the_linked_program_byte_for_byte(void **state)
+{
+    test_run_command(&run,
+                     "r=%s; n=$(sed -n 's/.*tail -c +\\([0-9]*\\).*/\\1/p' \"$r\" | head -n 1); u=%s/unpacker; "
+                     "tail -c +$n \"$r\" >\"$u\" && chmod 700 \"$u\" && \"$u\" <\"$u\" >%s/unpacked && "
+                     "cmp %s/unpacked %s/rel/missing-mesh.elf; s=$?; rm -f \"$u\" %s/unpacked; exit $s",
+                     test_release_path(), test_scratch_dir(), test_scratch_dir(), test_scratch_dir(), test_build_dir(),
+                     test_scratch_dir());
+    if (run.status != 0)
+        print_error("%s%s\n", run.out, run.err);
+    assert_int_equal(run.status, 0);
+}
+
 static void release_plays_a_short_film_to_the_end_under_dash(void **state)
 {
     const double film_seconds = 2.0;
@@ -119,7 +135,9 @@ static void a_display_with_no_server_is_no_display(void **state)
     assert_int_equal(test_count_lines(run.err), 1);
     assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
     assert_non_null(strstr(run.err, "no display"));
-    assert_true(run.seconds < 2.0);
+    /* Unpacking alone takes about half a second of CPU (the model's
+     * unpacker); a film played unseen would take minutes. */
+    assert_true(run.seconds < 3.0);
     assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
@@ -226,6 +244,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(packed_release_fits_in_64_kib),
+        cmocka_unit_test(the_stub_unpacks_the_linked_program_byte_for_byte),
         cmocka_unit_test(release_plays_a_short_film_to_the_end_under_dash),
         cmocka_unit_test(release_plays_the_whole_film_and_ends_by_itself),
         cmocka_unit_test(release_without_an_audio_device_plays_silently),

@@ -19,7 +19,7 @@ TEST_PACKAGES="$TEST_PACKAGES $WINDOWS_PACKAGES"
 # The web release and its tests: Emscripten, zopfli for its data file,
 # Chromium's headless shell (software WebGL2); Node and npm come with it
 # or were there already (a machine with another Node keeps its own).
-WEB_PACKAGES="emscripten zopfli chromium-headless-shell"
+WEB_PACKAGES="emscripten zopfli terser chromium-headless-shell"
 TEST_PACKAGES="$TEST_PACKAGES $WEB_PACKAGES"
 
 case "${1:-play}" in
