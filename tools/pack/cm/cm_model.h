@@ -51,6 +51,7 @@ static struct {
     uint32_t slots[CM_MODELS];
     int32_t inputs[CM_INPUTS];
     uint32_t at, match_at, match_length;
+    uint32_t low, high;         /* the arithmetic coder's interval */
     int partial, weight_set, map_slot, map_weight, match_slot, p;
 } cm;
 
@@ -84,6 +85,7 @@ static void cm_start(void)
             cm.weights[set][i] = 1 << 13;
     cm.at = CM_HISTORY;
     cm.partial = 1;
+    cm.high = 0xFFFFFFFFu;
 }
 
 static int cm_counter_p(uint16_t counter)
@@ -195,6 +197,34 @@ static void cm_update(int bit)
         cm.match_length = 1;
     }
     cm.match_table[h] = cm.at;
+}
+
+/* The arithmetic coder, the same in both directions: the point that splits
+ * the interval by the next bit's probability... */
+static uint32_t cm_split(void)
+{
+    return cm.low + (uint32_t)((uint64_t)(cm.high - cm.low) * (uint32_t)cm_predict() >> 12);
+}
+
+/* ...the half the bit chose (a 1 the lower), which the model learns from... */
+static void cm_code(int bit, uint32_t split)
+{
+    if (bit)
+        cm.high = split;
+    else
+        cm.low = split + 1;
+    cm_update(bit);
+}
+
+/* ...and the top byte, once both ends agree on it: the caller writes or
+ * reads a byte of the stream for each shift. */
+static int cm_shift(void)
+{
+    if ((cm.low ^ cm.high) & 0xFF000000u)
+        return 0;
+    cm.low <<= 8;
+    cm.high = cm.high << 8 | 255;
+    return 1;
 }
 
 /* x86 calls and jumps (E8, E9) to absolute targets, which repeat where the

@@ -34,24 +34,14 @@ int main(int argc, char **argv)
         put((uint8_t)(length >> 8 * k));
     cm_branches(file, (uint32_t)length, 1);
     cm_start();
-    uint32_t low = 0, high = 0xFFFFFFFFu;
     for (size_t i = 0; i < length; i++) {
         for (int b = 7; b >= 0; b--) {
-            int bit = file[i] >> b & 1;
-            uint32_t middle = low + (uint32_t)((uint64_t)(high - low) * (uint32_t)cm_predict() >> 12);
-            if (bit)
-                high = middle;
-            else
-                low = middle + 1;
-            cm_update(bit);
-            while (((low ^ high) & 0xFF000000u) == 0) {
-                put((uint8_t)(high >> 24));
-                low <<= 8;
-                high = high << 8 | 255;
-            }
+            cm_code(file[i] >> b & 1, cm_split());
+            for (uint8_t top = (uint8_t)(cm.high >> 24); cm_shift(); top = (uint8_t)(cm.high >> 24))
+                put(top);
         }
     }
     for (int k = 3; k >= 0; k--)
-        put((uint8_t)(low >> 8 * k));
+        put((uint8_t)(cm.low >> 8 * k));
     return fflush(stdout) == 0 ? 0 : 1;
 }

@@ -42,21 +42,14 @@ void cm_main(void)
     stream += 4;
     if (size > CM_LARGEST)
         cm_exit(2);
-    uint32_t low = 0, high = 0xFFFFFFFFu, x = 0;
+    uint32_t x = 0;
     for (int k = 0; k < 4; k++)
         x = x << 8 | *stream++;
     cm_start();
     for (uint32_t i = 0; i < size * 8; i++) {
-        uint32_t middle = low + (uint32_t)((uint64_t)(high - low) * (uint32_t)cm_predict() >> 12);
-        int bit = x <= middle;
-        if (bit)
-            high = middle;
-        else
-            low = middle + 1;
-        cm_update(bit);
-        while (((low ^ high) & 0xFF000000u) == 0) {
-            low <<= 8;
-            high = high << 8 | 255;
+        uint32_t split = cm_split();
+        cm_code(x <= split, split);
+        while (cm_shift()) {
             x = x << 8 | (stream < end ? *stream : 0);
             stream++;
         }
