@@ -202,14 +202,15 @@ $(BUILD)/rel/missing-mesh.elf: $(BUILD)/rel/src/main/main_release.o $(BUILD)/rel
 	sh tools/pack/drop_sections.sh $@
 
 # The release's packer (tools/pack/cm/): cm_pack runs here; cm_unpack, a
-# program without the C library, travels in the release behind the stub.
+# program without the C library, travels in the release behind the stub
+# (small functions kept out of line: -64 bytes).
 CM_DIR := tools/pack/cm
 $(BUILD)/tools/cm_pack: $(CM_DIR)/cm_pack.c $(CM_DIR)/cm_model.h
 	@mkdir -p $(@D)
 	$(CC) $(STD) $(WARN) -O2 -o $@ $<
-$(BUILD)/rel/cm_unpack: $(CM_DIR)/cm_unpack.c $(CM_DIR)/cm_model.h $(CM_DIR)/cm_unpack.ld tools/pack/drop_sections.sh
+$(BUILD)/rel/cm_unpack: $(CM_DIR)/cm_unpack.c $(CM_DIR)/cm_model.h $(CM_DIR)/cm_unpack.ld tools/pack/drop_sections.sh Makefile
 	@mkdir -p $(@D)
-	$(CC) $(STD) $(WARN) -Oz -static -nostdlib -ffreestanding -fno-pie -no-pie -fno-stack-protector \
+	$(CC) $(STD) $(WARN) -Oz -fno-inline-small-functions -static -nostdlib -ffreestanding -fno-pie -no-pie -fno-stack-protector \
 		-fno-asynchronous-unwind-tables -fno-ident -Wl,--build-id=none -Wl,-T,$(CM_DIR)/cm_unpack.ld -o $@.full $<
 	strip -s -o $@ $@.full
 	sh tools/pack/drop_sections.sh $@
