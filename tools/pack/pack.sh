@@ -7,10 +7,10 @@
 # pack.sh --compress CM_PACK FILE — writes FILE's stream alone to stdout, the
 # same way (size_report.sh measures with it).
 #
-# Measured on the release ELF (issue 12): the model's stream is 3,584 bytes
-# smaller than xz's best raw LZMA with the x86 filter (45,756 -> 42,172);
-# the unpacker costs about 2,500 of them back, and the stub no longer
-# needs xz.
+# Measured on the release ELF (issue 12): the model's stream is 5,157 bytes
+# smaller than xz's best raw LZMA with the x86 filter (45,756 -> 40,599);
+# the unpacker (2,658 bytes) costs half of that back, and the stub no
+# longer needs xz.
 set -eu
 if [ "$1" = --compress ]; then
     exec "$2" "$3"
