@@ -172,6 +172,38 @@ static void it_needs_no_tool_beyond_the_shell_utilities(void **state)
     assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
+/* Someone who sees the program's temporary name may lay a link where the
+ * unpacker is to go, to have the stub write through it: the stub refuses
+ * (noclobber), leaves the link's target as it was and unpacks in the next
+ * directory. A mktemp that always answers the same name stands for one
+ * whose answer was seen. */
+static void a_link_laid_for_the_unpacker_is_not_followed(void **state)
+{
+    const char *scratch = test_scratch_dir();
+    static test_run setup_run;
+    test_run_command(&setup_run,
+                     "cd %s && mkdir -p bin first second && for t in tail chmod rm; do ln -sf \"$(command -v $t)\" bin/; done && "
+                     "printf '%%s\\n' '#!/bin/sh' 'f=\"${1%%XXXXXX}seen\"; : >\"$f\" && echo \"$f\"' >bin/mktemp && "
+                     "chmod 755 bin/mktemp && echo target >target && ln -s %s/target first/missing-mesh.seenu",
+                     scratch, scratch);
+    assert_int_equal(setup_run.status, 0);
+    test_run_command(&run,
+                     "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER XDG_RUNTIME_DIR=%s/first TMPDIR=%s/second "
+                     "PATH=%s/bin /bin/dash %s",
+                     scratch, scratch, scratch, test_release_path());
+    static char target[64];
+    char target_path[512];
+    snprintf(target_path, sizeof target_path, "%s/target", scratch);
+    test_read_file(target_path, target, sizeof target - 1);
+    static test_run listing;
+    test_run_command(&listing, "cd %s && ls -A first second", scratch);
+    test_run_command(&setup_run, "cd %s && rm -rf bin first second target", scratch);
+    assert_string_equal(target, "target\n");
+    assert_int_equal(run.status, 1);
+    assert_non_null(strstr(run.err, "no display"));
+    assert_string_equal(listing.out, "first:\n\nsecond:\n");  /* both empty */
+}
+
 /* A download cut short, or one with bytes added at its end. */
 static void damaged_release_says_so_in_one_line(const char *damage)
 {
@@ -253,6 +285,7 @@ int main(void)
         cmocka_unit_test(a_display_with_no_server_is_no_display),
         cmocka_unit_test(a_video_driver_named_by_the_user_is_honoured),
         cmocka_unit_test(it_needs_no_tool_beyond_the_shell_utilities),
+        cmocka_unit_test(a_link_laid_for_the_unpacker_is_not_followed),
         cmocka_unit_test(a_release_cut_short_says_it_is_damaged),
         cmocka_unit_test(a_release_with_bytes_added_says_it_is_damaged),
         cmocka_unit_test(without_sdl2_it_says_so_in_one_line),

@@ -16,7 +16,10 @@ e(){ echo "missing-mesh: $*" >&2;exit 1;}
 m(){ e "$1 is not installed (Debian/Ubuntu: apt-get install $2)";}
 # Until the exec the unpacked files are the stub's to remove, on a signal
 # too (exec itself leaves no trap behind, and one that fails exits through
-# the EXIT trap); the unpacker is "$f"u, beside the program.
+# the EXIT trap); the unpacker is "$f"u, beside the program. mktemp makes
+# "$f" alone; noclobber (set -C) makes "$f"u fail where something, a link
+# laid for it included, is already there (>| writes the program into "$f").
+set -C
 f=
 trap 'rm -f "$f" "$f"u' 0
 for n in 1 2 3 15;do trap "exit $((128+n))" $n;done
@@ -26,7 +29,7 @@ for n in 1 2 3 15;do trap "exit $((128+n))" $n;done
 # probe run (a later exec 3< would replace the descriptor).
 for d in "${XDG_RUNTIME_DIR:-/-}" "${TMPDIR:-/-}" /tmp /var/tmp /dev/shm "${HOME:-/-}" .;do
     f=$(mktemp "$d/missing-mesh.XXXXXX" 2>/dev/null)||continue
-    if tail -c +@SKIP@ "$0">"$f"u&&chmod 700 "$f"u&&"$f"u<"$f"u>"$f" 2>/dev/null&&chmod 700 "$f"&&exec 3<"$f";then
+    if tail -c +@SKIP@ "$0">"$f"u&&chmod 700 "$f"u&&"$f"u<"$f"u>|"$f" 2>/dev/null&&chmod 700 "$f"&&exec 3<"$f";then
         rm -f "$f"u
         # Without /dev/fd (no /proc) the program runs by its name, which then stays.
         p=/dev/fd/3
@@ -38,8 +41,9 @@ for d in "${XDG_RUNTIME_DIR:-/-}" "${TMPDIR:-/-}" /tmp /var/tmp /dev/shm "${HOME
         *)[ "$p" = "$f" ]||rm -f "$f"
         exec "$p" "$@"
         esac
-    # 2: the unpacker found the stream cut short or grown.
-    else [ $? != 2 ]||e "the file is damaged (download it again)"
+    # 3: the unpacker found the stream cut short or grown (2 is the shell's
+    # own, for a redirection that failed).
+    else [ $? != 3 ]||e "the file is damaged (download it again)"
     fi
     rm -f "$f" "$f"u
 done

@@ -3,7 +3,7 @@
  * that reads its own file on standard input (the stub runs it as
  * `u <u`), where cm_pack's stream follows its last loaded byte, and writes
  * the unpacked program to standard output. Status 1 when a read or write
- * fails, 2 when the stream does not end where the program does (a file cut
+ * fails, 3 when the stream does not end where the program does (a file cut
  * short or with bytes added).
  */
 #include "cm_model.h"
@@ -37,11 +37,11 @@ void cm_main(void)
     if (got < 0)
         cm_exit(1);
     if (end - stream < 8)
-        cm_exit(2);
+        cm_exit(3);
     uint32_t size = stream[0] | stream[1] << 8 | stream[2] << 16 | (uint32_t)stream[3] << 24;
     stream += 4;
     if (size > CM_LARGEST)
-        cm_exit(2);
+        cm_exit(3);
     uint32_t x = 0;
     for (int k = 0; k < 4; k++)
         x = x << 8 | *stream++;
@@ -57,7 +57,7 @@ void cm_main(void)
     /* The coder reads the stream's every byte, and past its end zeros (the
      * input's slack). */
     if (stream != end)
-        cm_exit(2);
+        cm_exit(3);
     uint8_t *program = cm.bytes + CM_HISTORY;
     cm_branches(program, size, -1);
     while (size) {
