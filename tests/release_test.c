@@ -1,7 +1,8 @@
 /* The packed release as a party organiser meets it: at most 65,536 bytes,
  * runs under dash, plays the film at its real pace and exits 0, says so in
  * one line when there is no display (none at all, or a DISPLAY with no
- * server behind it), when xz or SDL2 is missing, ends on SIGTERM with
+ * server behind it), when SDL2 is missing or the file is damaged, needs
+ * no unpacking tool beyond the shell's (no xz), ends on SIGTERM with
  * status 143 as shells report it, and unpacks past a noexec /tmp without
  * leaving files behind. tests/quit_test.c times every way to quit.
  *
@@ -33,6 +34,22 @@ static void packed_release_fits_in_64_kib(void **state)
     assert_true(info.st_size <= SIZE_LIMIT);
     assert_true(info.st_size > 1024);  /* a real program, not an empty stub */
     assert_true(info.st_mode & S_IXUSR);
+}
+
+/* What the stub unpacks is the program the build linked, byte for byte: the
+ * packer's model (tools/pack/cm/) predicts alike in cm_pack and in the
+ * unpacker, or this differs. */
+static void the_stub_unpacks_the_linked_program_byte_for_byte(void **state)
+{
+    test_run_command(&run,
+                     "r=%s; n=$(sed -n 's/.*tail -c +\\([0-9]*\\).*/\\1/p' \"$r\" | head -n 1); u=%s/unpacker; "
+                     "tail -c +$n \"$r\" >\"$u\" && chmod 700 \"$u\" && \"$u\" <\"$u\" >%s/unpacked && "
+                     "cmp %s/unpacked %s/rel/missing-mesh.elf; s=$?; rm -f \"$u\" %s/unpacked; exit $s",
+                     test_release_path(), test_scratch_dir(), test_scratch_dir(), test_scratch_dir(), test_build_dir(),
+                     test_scratch_dir());
+    if (run.status != 0)
+        print_error("%s%s\n", run.out, run.err);
+    assert_int_equal(run.status, 0);
 }
 
 static void release_plays_a_short_film_to_the_end_under_dash(void **state)
@@ -118,7 +135,9 @@ static void a_display_with_no_server_is_no_display(void **state)
     assert_int_equal(test_count_lines(run.err), 1);
     assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
     assert_non_null(strstr(run.err, "no display"));
-    assert_true(run.seconds < 2.0);
+    /* Unpacking alone takes about half a second of CPU (the model's
+     * unpacker); a film played unseen would take minutes. */
+    assert_true(run.seconds < 3.0);
     assert_int_equal(entries_in(test_unpack_dir()), 0);
 }
 
@@ -134,24 +153,83 @@ static void a_video_driver_named_by_the_user_is_honoured(void **state)
     assert_null(strstr(run.err, "no display"));
 }
 
-static void without_xz_it_says_so_once(void **state)
+static void it_needs_no_tool_beyond_the_shell_utilities(void **state)
 {
-    /* A PATH with the shell tools the stub uses, but no xz or lzcat. */
+    /* A PATH with the shell tools the stub uses, and no xz: the program
+     * unpacks and runs as far as its own display check. */
     char bin[512];
     snprintf(bin, sizeof bin, "%s/bin", test_scratch_dir());
     static test_run setup_run;
-    test_run_command(&setup_run,
-                     "mkdir -p %s && for t in tail mktemp chmod rm cat; do ln -sf \"$(command -v $t)\" %s/; done",
+    test_run_command(&setup_run, "mkdir -p %s && for t in tail mktemp chmod rm; do ln -sf \"$(command -v $t)\" %s/; done",
                      bin, bin);
     assert_int_equal(setup_run.status, 0);
-    test_run_command(&run, STUB_ENV " PATH=%s %s %s", test_unpack_dir(), bin, "/bin/dash", test_release_path());
+    test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " STUB_ENV " PATH=%s %s %s",
+                     test_unpack_dir(), bin, "/bin/dash", test_release_path());
     test_run_command(&setup_run, "rm -rf %s", bin);
     assert_int_equal(run.status, 1);
     assert_int_equal(test_count_lines(run.err), 1);
-    assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
-    assert_non_null(strstr(run.err, "xz"));
-    assert_null(strstr(run.err, "not found"));
+    assert_non_null(strstr(run.err, "no display"));
     assert_int_equal(entries_in(test_unpack_dir()), 0);
+}
+
+/* Someone who sees the program's temporary name may lay a link where the
+ * unpacker is to go, to have the stub write through it: the stub refuses
+ * (noclobber), leaves the link's target as it was and unpacks in the next
+ * directory. A mktemp that always answers the same name stands for one
+ * whose answer was seen. */
+static void a_link_laid_for_the_unpacker_is_not_followed(void **state)
+{
+    const char *scratch = test_scratch_dir();
+    static test_run setup_run;
+    test_run_command(&setup_run,
+                     "cd %s && mkdir -p bin first second && for t in tail chmod rm; do ln -sf \"$(command -v $t)\" bin/; done && "
+                     "printf '%%s\\n' '#!/bin/sh' 'f=\"${1%%XXXXXX}seen\"; : >\"$f\" && echo \"$f\"' >bin/mktemp && "
+                     "chmod 755 bin/mktemp && echo target >target && ln -s %s/target first/missing-mesh.seenu",
+                     scratch, scratch);
+    assert_int_equal(setup_run.status, 0);
+    test_run_command(&run,
+                     "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER XDG_RUNTIME_DIR=%s/first TMPDIR=%s/second "
+                     "PATH=%s/bin /bin/dash %s",
+                     scratch, scratch, scratch, test_release_path());
+    static char target[64];
+    char target_path[512];
+    snprintf(target_path, sizeof target_path, "%s/target", scratch);
+    test_read_file(target_path, target, sizeof target - 1);
+    static test_run listing;
+    test_run_command(&listing, "cd %s && ls -A first second", scratch);
+    test_run_command(&setup_run, "cd %s && rm -rf bin first second target", scratch);
+    assert_string_equal(target, "target\n");
+    assert_int_equal(run.status, 1);
+    assert_non_null(strstr(run.err, "no display"));
+    assert_string_equal(listing.out, "first:\n\nsecond:\n");  /* both empty */
+}
+
+/* A download cut short, or one with bytes added at its end. */
+static void damaged_release_says_so_in_one_line(const char *damage)
+{
+    char copy[512];
+    snprintf(copy, sizeof copy, "%s/damaged", test_scratch_dir());
+    static test_run setup_run;
+    test_run_command(&setup_run, "cp %s %s && %s %s", test_release_path(), copy, damage, copy);
+    assert_int_equal(setup_run.status, 0);
+    test_run_command(&run, "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " STUB_ENV " dash %s",
+                     test_unpack_dir(), copy);
+    remove(copy);
+    assert_int_equal(run.status, 1);
+    assert_int_equal(test_count_lines(run.err), 1);
+    assert_int_equal(strncmp(run.err, "missing-mesh: ", 14), 0);
+    assert_non_null(strstr(run.err, "damaged"));
+    assert_int_equal(entries_in(test_unpack_dir()), 0);
+}
+
+static void a_release_cut_short_says_it_is_damaged(void **state)
+{
+    damaged_release_says_so_in_one_line("truncate -s -100");
+}
+
+static void a_release_with_bytes_added_says_it_is_damaged(void **state)
+{
+    damaged_release_says_so_in_one_line("echo more >>");
 }
 
 static void without_sdl2_it_says_so_in_one_line(void **state)
@@ -198,6 +276,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(packed_release_fits_in_64_kib),
+        cmocka_unit_test(the_stub_unpacks_the_linked_program_byte_for_byte),
         cmocka_unit_test(release_plays_a_short_film_to_the_end_under_dash),
         cmocka_unit_test(release_plays_the_whole_film_and_ends_by_itself),
         cmocka_unit_test(release_without_an_audio_device_plays_silently),
@@ -205,7 +284,10 @@ int main(void)
         cmocka_unit_test(sigterm_quits_the_release_at_once),
         cmocka_unit_test(a_display_with_no_server_is_no_display),
         cmocka_unit_test(a_video_driver_named_by_the_user_is_honoured),
-        cmocka_unit_test(without_xz_it_says_so_once),
+        cmocka_unit_test(it_needs_no_tool_beyond_the_shell_utilities),
+        cmocka_unit_test(a_link_laid_for_the_unpacker_is_not_followed),
+        cmocka_unit_test(a_release_cut_short_says_it_is_damaged),
+        cmocka_unit_test(a_release_with_bytes_added_says_it_is_damaged),
         cmocka_unit_test(without_sdl2_it_says_so_in_one_line),
         cmocka_unit_test(release_unpacks_past_a_noexec_temporary_directory),
     };
