@@ -62,6 +62,106 @@ float ceilf(float x)
     return -floorf(-x);
 }
 
+/* mingwex's sin, cos and exp run on the x87 unit, and each brings an error
+ * path (errno, _matherr) with msvcrt imports and mingw32's matherr hook.
+ * The definitions below run the same x87 instructions on the same values
+ * (so every result is the same bit for bit) and answer NaN and infinity
+ * as mingwex does, without the error reporting -fno-math-errno gives up. */
+
+/* fsin and fcos take |x| < 2^63; beyond, they set C2 and leave x alone:
+ * then x is reduced modulo 2 pi by fprem1 (again while C2 says the
+ * reduction is partial) and the instruction runs again. */
+#define X87_REDUCED(op) \
+    op "\n\t" \
+    "fnstsw %%ax\n\t" \
+    "testw $0x400, %%ax\n\t" \
+    "jz 1f\n\t" \
+    "fldpi\n\t" \
+    "fadd %%st(0), %%st\n\t" \
+    "fxch %%st(1)\n" \
+    "2:\tfprem1\n\t" \
+    "fnstsw %%ax\n\t" \
+    "testw $0x400, %%ax\n\t" \
+    "jnz 2b\n\t" \
+    "fstp %%st(1)\n\t" \
+    op "\n" \
+    "1:"
+
+double sin(double x)
+{
+    if (__builtin_isnan(x))
+        return x;
+    if (__builtin_isinf(x))
+        return __builtin_nan("");
+    __asm__(X87_REDUCED("fsin") : "+t"(x) : : "ax");
+    return x;
+}
+
+double cos(double x)
+{
+    if (__builtin_isnan(x))
+        return x;
+    if (__builtin_isinf(x))
+        return __builtin_nan("");
+    __asm__(X87_REDUCED("fcos") : "+t"(x) : : "ax");
+    return x;
+}
+
+/* e^x as 2^(x log2 e): n = x log2 e truncated, and the fraction left
+ * computed in extended precision with log2 e split in a short high part
+ * (whose products with whole numbers are exact) and the rest; f2xm1 and
+ * fscale finish. Past the limits the double overflows (to infinity) or
+ * underflows (to 0). */
+static const long double exp_log2e_high = 0xb8aa000000000000p-63L;
+static const long double exp_log2e_low = 0xeca5705fc2eefa20p-81L;
+
+double exp(double x)
+{
+    if (x == 0.0)
+        return 1.0;
+    if (__builtin_isnan(x))
+        return x;
+    if (x > 0x1.62e42fefa39efp9)
+        return __builtin_inf();
+    if (x < -0x1.74910d52d3051p9)
+        return 0.0;
+    unsigned short control, truncating;
+    __asm__("fldl2e\n\t"
+            "fmul %%st(1), %%st\n\t"
+            "fnstcw %[control]\n\t"
+            "movzwl %[control], %%eax\n\t"
+            "or $0xc, %%ah\n\t"
+            "mov %%ax, %[truncating]\n\t"
+            "fldcw %[truncating]\n\t"
+            "frndint\n\t"
+            "fld %%st(1)\n\t"
+            "frndint\n\t"
+            "fldcw %[control]\n\t"
+            "fld %%st(1)\n\t"
+            "fldt %[high]\n\t"
+            "fld %%st(2)\n\t"
+            "fmul %%st(1), %%st\n\t"
+            "fsubp %%st, %%st(2)\n\t"
+            "fld %%st(4)\n\t"
+            "fsub %%st(3), %%st\n\t"
+            "fmulp %%st, %%st(1)\n\t"
+            "faddp %%st, %%st(1)\n\t"
+            "fldt %[low]\n\t"
+            "fmul %%st(4), %%st\n\t"
+            "faddp %%st, %%st(1)\n\t"
+            "f2xm1\n\t"
+            "fld1\n\t"
+            "faddp %%st, %%st(1)\n\t"
+            "fstp %%st(1)\n\t"
+            "fscale\n\t"
+            "fstp %%st(1)\n\t"
+            "fstp %%st(1)"
+            : "+t"(x), [control] "=m"(control), [truncating] "=m"(truncating)
+            : [high] "m"(exp_log2e_high), [low] "m"(exp_log2e_low)
+            : "ax");
+    return x;
+}
+
 void win32_entry(void)
 {
     ExitProcess((UINT)main());
