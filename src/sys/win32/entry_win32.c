@@ -107,6 +107,18 @@ double cos(double x)
     return x;
 }
 
+/* gcc turns sinf and cosf of one value into one sincosf call. mingwex's
+ * runs fsincos and rounds both results straight from extended precision,
+ * as the stores here do. The call appears only after link-time
+ * optimisation has chosen what to keep: "used" keeps this definition. */
+__attribute__((used)) void sincosf(float x, float *sine, float *cosine)
+{
+    float sine_x, cosine_x;
+    __asm__(X87_REDUCED("fsincos") : "=t"(cosine_x), "=u"(sine_x) : "0"(x) : "ax");
+    *sine = sine_x;
+    *cosine = cosine_x;
+}
+
 /* e^x as 2^(x log2 e): n = x log2 e truncated, and the fraction left
  * computed in extended precision with log2 e split in a short high part
  * (whose products with whole numbers are exact) and the rest; f2xm1 and
