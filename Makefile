@@ -323,12 +323,15 @@ WIN_STD     := -std=c11 -D__USE_MINGW_ANSI_STDIO=0 -D_WIN32_WINNT=0x0601 -DAPIEN
 WIN_SRC     := $(filter-out %_test.c src/main/% src/sys/%,$(ALL_SRC)) \
 	$(filter-out %_test.c,$(wildcard src/sys/win32/*.c src/sys/loop/*.c src/sys/stdio/*.c))
 WIN_DEV_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) $(STB_CFLAGS) -O2 -DMM_DEV=1 -MMD -MP
-# -fdata-sections is left out: mingw would store zeroed statics as file data.
+# -fdata-sections is left out: mingw would store zeroed statics as file data;
+# -ffunction-sections too: the assembler aligns each PE section to 16 bytes,
+# which padded every function with nops (1,855 of them), and link-time
+# optimisation already drops what nothing calls (UPX's stream -361 bytes).
 # The Linux release's optimisation set (REL_OPT) packs the Windows code
 # smaller too: 59,904 -> 54,784 bytes with UPX. Its line tables, which strip
 # removes, let the size report find each instruction's module here too.
 WIN_REL_CFLAGS := $(WIN_STD) $(WARN) $(INCLUDE) $(WIN_ARCH) -Oz -DMM_DEV=0 -MMD -MP \
-	-ffunction-sections -fno-asynchronous-unwind-tables -fno-unwind-tables \
+	-fno-asynchronous-unwind-tables -fno-unwind-tables \
 	-fno-stack-protector -fno-ident -fomit-frame-pointer -fmerge-all-constants -fno-math-errno $(REL_OPT)
 WIN_LIBS    := -lopengl32 -lgdi32 -lwinmm
 WIN_SIZE_LIMIT := $(shell awk '$$1 == "windows" { print $$2 }' $(SIZE_BUDGET))
