@@ -21,7 +21,7 @@ void __main(void)
  * the link-time objects still name sqrtf and sqrt, so the linker pulls
  * mingwex's versions in, and their unwind tables (.pdata, which the PE
  * linker keeps whole) keep 624 bytes of code that nothing calls. These
- * definitions answer the names instead and go with the unused code. */
+ * one-instruction definitions answer the names instead. */
 float sqrtf(float x)
 {
     __asm__("sqrtss %1, %0" : "=x"(x) : "x"(x));
@@ -87,22 +87,24 @@ float ceilf(float x)
     op "\n" \
     "1:"
 
+/* A NaN stays itself; an infinity has no sine or cosine: a NaN. */
+static double trig_of_nonfinite(double x)
+{
+    return __builtin_isnan(x) ? x : __builtin_nan("");
+}
+
 double sin(double x)
 {
-    if (__builtin_isnan(x))
-        return x;
-    if (__builtin_isinf(x))
-        return __builtin_nan("");
+    if (!__builtin_isfinite(x))
+        return trig_of_nonfinite(x);
     __asm__(X87_REDUCED("fsin") : "+t"(x) : : "ax");
     return x;
 }
 
 double cos(double x)
 {
-    if (__builtin_isnan(x))
-        return x;
-    if (__builtin_isinf(x))
-        return __builtin_nan("");
+    if (!__builtin_isfinite(x))
+        return trig_of_nonfinite(x);
     __asm__(X87_REDUCED("fcos") : "+t"(x) : : "ax");
     return x;
 }
