@@ -2,8 +2,11 @@
  *
  * One frame is: render_begin (camera, sun, fog), a shadow pass in which the
  * objects that cast shadows draw themselves into the sun's depth map, then
- * the colour pass (sky first, then objects, transparent ones last), then
- * the 2-D layer (text on the screen, fills, the precalc bar). Nothing
+ * the colour pass into the scene target (objects; the sky behind the opaque
+ * ones once they are in the depth buffer; transparent ones last), then
+ * render_end, which adds the bloom and puts the picture into the
+ * framebuffer bound at render_begin, then the 2-D layer (text on the
+ * screen, fills, the precalc bar). Nothing
  * outside gfx/ and render/ touches GL: objects call render_mesh /
  * render_points / render_glyphs / render_text, so the same draw function
  * serves both passes, and the frame composes its screens with the 2-D
@@ -17,8 +20,9 @@
  *     render_screen_text("CAPTION", x, y, 3, FONT_ALIGN_CENTER_X, white, viewport);
  *
  * All state is one static struct (sokol habit); render_init makes the
- * programs (their uniform locations looked up once), the shadow map and
- * the screen font once, at precalc.
+ * programs (their uniform locations looked up once), the shadow map, the
+ * scene target (sized at the first frame) and the screen font once, at
+ * precalc.
  */
 #ifndef MM_RENDER_H
 #define MM_RENDER_H
