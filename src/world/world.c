@@ -49,10 +49,14 @@ static void film_world_reset(film_world *world)
             calendar_add(&world->events, bar_ms(story_events[i].bar), film_on_blizzard, story_events[i].value);
 }
 
+/* Step k takes the world from k to k + 1 steps' time, and the state at
+ * film time t is the one after clock_steps_at(t) steps: what falls due by
+ * a step's end happens in it, so a beat that starts at t is in the world
+ * drawn at t, as the camera's cut is. */
 static void film_world_step(void *context, int64_t step_index)
 {
     film_world *world = context;
-    calendar_run_due(&world->events, (int32_t)(step_index * MM_STEP_MS), world);
+    calendar_run_due(&world->events, (int32_t)((step_index + 1) * MM_STEP_MS), world);
     film_weather_step(world, CLOCK_DT_SECONDS);
     models_step(world->models, FILM_OBJECT_COUNT, CLOCK_DT_SECONDS, world);
 }

@@ -118,6 +118,10 @@ static void world_moves_between_distant_times(void **state)
     assert_true(memcmp(early.flakes, late.flakes, sizeof early.flakes) != 0);
 }
 
+/* A millisecond either side of a beat's start (the table's times are kept
+ * in whole ms), not a step: the camera cuts at the start, so a frame drawn
+ * within the step after it must already see the new beat's world. */
+#define BEAT_START_MARGIN_US 1000
 static void beats_start_on_their_table_times(void **state)
 {
     for (int beat = 1; beat < BEAT_COUNT; beat++) {
@@ -125,8 +129,8 @@ static void beats_start_on_their_table_times(void **state)
         int64_t start_us = (int64_t)(story_beat_start_seconds(beat) * 1e6);
         memset(&before, 0, sizeof before);
         memset(&after, 0, sizeof after);
-        film_world_advance(&before, start_us - CLOCK_STEP_US);
-        film_world_advance(&after, start_us + CLOCK_STEP_US);
+        film_world_advance(&before, start_us - BEAT_START_MARGIN_US);
+        film_world_advance(&after, start_us + BEAT_START_MARGIN_US);
         assert_int_equal(before.beat, beat - 1);
         assert_int_equal(after.beat, beat);
     }
