@@ -16,7 +16,7 @@ bool still_open(still_session *s, int width, int height)
     s->width = width;
     s->height = height;
     if (!offscreen_open() || !gl_load(offscreen_gl_proc)) {
-        player_say("no headless OpenGL 3.3 core context (is Mesa's EGL installed?)");
+        player_say(offscreen_missing);
         return false;
     }
     s->gl_ready = true;

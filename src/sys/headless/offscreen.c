@@ -27,6 +27,8 @@ static EGLDisplay offscreen_display(void)
     return eglGetDisplay(EGL_DEFAULT_DISPLAY);
 }
 
+const char offscreen_missing[] = "no headless OpenGL 3.3 core context (is Mesa's EGL installed?)";
+
 bool offscreen_open(void)
 {
     offscreen.display = offscreen_display();

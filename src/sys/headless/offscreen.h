@@ -15,6 +15,9 @@
 #include <stdbool.h>
 
 bool offscreen_open(void);
+/* The one-line error when offscreen_open fails: what this platform's
+ * offscreen context needs. */
+extern const char offscreen_missing[];
 void *offscreen_gl_proc(const char *name);
 void offscreen_close(void);
 

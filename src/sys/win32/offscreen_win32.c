@@ -13,6 +13,9 @@ static LRESULT CALLBACK offscreen_window_proc(HWND window, UINT message, WPARAM 
     return DefWindowProcA(window, message, wparam, lparam);
 }
 
+const char offscreen_missing[] = "no OpenGL 3.3 core context on a hidden window (does the graphics driver "
+                                  "offer OpenGL 3.3?)";
+
 bool offscreen_open(void)
 {
     HWND window = wgl_window_create(WS_OVERLAPPEDWINDOW, 0, 0, 64, 64, "Missing Mesh (offscreen)",
