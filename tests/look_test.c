@@ -304,25 +304,34 @@ static void the_blizzard_covers_the_journey_and_not_the_wilderness(void **state)
 /* ---- the bloom (render.c's scene target and post.fs.glsl) */
 
 #define BLOOM_SWITCH_OFF "MM_NO_BLOOM"
+#define BLOOM_SWITCH_EVERYWHERE "MM_BLOOM_EVERYWHERE"
 #define BLOOM_BRIGHT_LUMA 245       /* a light the bloom may glow around */
 #define BLOOM_REACH_PX 40           /* how far from it the glow may go */
 #define BLOOM_LIT_LEVELS 12         /* a pixel the glow brightens visibly */
 #define BLOOM_MIN_LIT_PIXELS 400    /* around the sun */
 #define BLOOM_ROUNDING_LEVELS 2     /* what is blended rounds either way */
 
-/* The stills of every shot, NAME_I.png, with a dev switch set in the
- * environment the dev build runs in. */
+/* Stills at `count` times, NAME_I.png, with a dev switch (if any) set in
+ * the environment the dev build runs in. */
+static void bloom_render_at(const char *name, const char *dev_switch, const double *seconds, int count)
+{
+    if (dev_switch)
+        setenv(dev_switch, "1", 1);
+    test_render_stills(&run, LOOK_SIZE, name, seconds, count);
+    if (dev_switch)
+        unsetenv(dev_switch);
+    if (run.status != 0)
+        print_error("%s stills: status %d: %s\n", name, run.status, run.err);
+    assert_int_equal(run.status, 0);
+}
+
+/* The stills of every shot, NAME_I.png, with a dev switch set. */
 static void bloom_render(const char *name, const char *dev_switch)
 {
     double seconds[LOOK_MAX_SHOTS];
     for (int i = 0; i < shot_count; i++)
         seconds[i] = shots[i].seconds;
-    setenv(dev_switch, "1", 1);
-    test_render_stills(&run, LOOK_SIZE, name, seconds, shot_count);
-    unsetenv(dev_switch);
-    if (run.status != 0)
-        print_error("%s stills: status %d: %s\n", dev_switch, run.status, run.err);
-    assert_int_equal(run.status, 0);
+    bloom_render_at(name, dev_switch, seconds, shot_count);
 }
 
 static test_image bloom_load(const char *name, int i)
@@ -392,6 +401,47 @@ static void bloom_glows_around_the_sun_and_nowhere_else(void **state)
     test_remove_stills("bloom_off", shot_count);
 }
 
+static double bloom_beat_middle(story_beat_id beat)
+{
+    return 0.5 * (story_beat_start_seconds(beat) + story_beat_end_seconds(beat));
+}
+
+/* A frame without the sun's disc in view draws straight into the picture,
+ * not through the bloom's pass (render.c). Drawn through it in every
+ * frame instead, no outdoor still, nor the fall's or the landing's,
+ * changes visibly: what the shortcut leaves out is the glints' own faint
+ * glow. */
+static void bloom_shortcut_changes_nothing_visible(void **state)
+{
+    double seconds[LOOK_MAX_STILLS + 2];
+    int outdoor = shot_count + weather_count, count = outdoor;
+    for (int i = 0; i < outdoor; i++)
+        seconds[i] = shots[i].seconds;
+    seconds[count++] = bloom_beat_middle(BEAT_FALL);
+    seconds[count++] = bloom_beat_middle(BEAT_SEGFAULT);
+    bloom_render_at("bloom_everywhere", BLOOM_SWITCH_EVERYWHERE, seconds, count);
+    bloom_render_at("bloom_indoor", 0, seconds + outdoor, count - outdoor);
+    int most_changed = 0;
+    for (int s = 0; s < count; s++) {
+        test_image everywhere = bloom_load("bloom_everywhere", s);
+        test_image shortcut = s < outdoor ? look_load(s) : bloom_load("bloom_indoor", s - outdoor);
+        assert_int_equal(everywhere.width, shortcut.width);
+        assert_int_equal(everywhere.height, shortcut.height);
+        int changed = 0;
+        for (int i = 0; i < everywhere.width * everywhere.height * 4; i++) {
+            int gap = abs(everywhere.rgba[i] - shortcut.rgba[i]);
+            changed = gap > changed ? gap : changed;
+        }
+        print_message("# %6.2f s: through the bloom everywhere, %d levels at most change\n", seconds[s], changed);
+        most_changed = changed > most_changed ? changed : most_changed;
+        stbi_image_free(everywhere.rgba);
+        stbi_image_free(shortcut.rgba);
+    }
+    assert_true(most_changed < BLOOM_LIT_LEVELS);
+    test_remove_stills("bloom_everywhere", count);
+    test_remove_stills("bloom_indoor", count - outdoor);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -401,6 +451,7 @@ int main(void)
         cmocka_unit_test(flight_shows_rock_faces),
         cmocka_unit_test(the_blizzard_covers_the_journey_and_not_the_wilderness),
         cmocka_unit_test(bloom_glows_around_the_sun_and_nowhere_else),
+        cmocka_unit_test(bloom_shortcut_changes_nothing_visible),
     };
     return cmocka_run_group_tests(tests, look_setup, look_teardown);
 }

@@ -14,12 +14,19 @@
 #define RENDER_FLOATS_PER_GLYPH (6 * 5)
 
 /* The dev build draws without the bloom where MM_NO_BLOOM=1 is in the
- * environment (the tests compare). */
+ * environment, and through the bloom's pass in every frame, the sun in
+ * view or not, where MM_BLOOM_EVERYWHERE=1 is (the tests compare). */
 #if MM_DEV
 #define RENDER_NO_BLOOM (sys_getenv("MM_NO_BLOOM") != 0)
+#define RENDER_BLOOM_EVERYWHERE (sys_getenv("MM_BLOOM_EVERYWHERE") != 0)
 #else
 #define RENDER_NO_BLOOM false
+#define RENDER_BLOOM_EVERYWHERE false
 #endif
+
+/* The sun's disc (sky.fs.glsl: a cosine of 0.9994 from its centre),
+ * rounded up: the one light bright enough to bloom. */
+#define RENDER_SUN_DISC_RAD 0.04f
 
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
@@ -81,6 +88,7 @@ static struct {
     render_frame frame;
     render_pass pass;
     bool sky_pending;                   /* the colour pass' sky is still to draw */
+    bool bloom;                         /* this frame draws into the scene target and blooms */
     mat4 view_projection, sun_view_projection, shadow_matrix;
     GLint target_framebuffer;
 } render;
@@ -306,6 +314,32 @@ static void render_scene_target(int width, int height)
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, 0);
 }
 
+/* The camera's forward, right and up, unit length. */
+static void render_camera_axes(const render_frame *f, vec3 *forward, vec3 *right, vec3 *up)
+{
+    *forward = vec3_normalize(vec3_sub(f->target, f->eye));
+    *right = vec3_normalize(vec3_cross(*forward, vec3_make(0, 1, 0)));
+    *up = vec3_cross(*right, *forward);
+}
+
+/* Whether any of the sun's disc is in view: it is within its radius of
+ * the inner side of all four of the view's side planes. Only the disc is
+ * far enough beyond white to bloom visibly (the glints add at most 2
+ * levels of 255, measured on the film's stills), so a frame without it
+ * draws straight into the picture: the scene target's mipmaps and the
+ * post pass cost llvmpipe about 6 ms a frame. */
+static bool render_sun_in_view(const render_frame *f)
+{
+    vec3 forward, right, up;
+    render_camera_axes(f, &forward, &right, &up);
+    float aspect = (float)f->viewport.width / (float)(f->viewport.height > 0 ? f->viewport.height : 1);
+    float half_y = f->fov_y * 0.5f, half_x = atanf(tanf(half_y) * aspect), reach = sinf(RENDER_SUN_DISC_RAD);
+    vec3 sun = f->sun_direction;
+    float ahead = vec3_dot(sun, forward);
+    return f->sky && fabsf(vec3_dot(sun, right)) * cosf(half_x) - ahead * sinf(half_x) < reach &&
+           fabsf(vec3_dot(sun, up)) * cosf(half_y) - ahead * sinf(half_y) < reach;
+}
+
 void render_begin(const render_frame *frame)
 {
     render.frame = *frame;
@@ -315,7 +349,9 @@ void render_begin(const render_frame *frame)
                                       mat4_look_at(frame->eye, frame->target, vec3_make(0, 1, 0)));
     render_setup_sun(frame);
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &render.target_framebuffer);
-    render_scene_target(v->width, v->height);
+    render.bloom = RENDER_BLOOM_EVERYWHERE || render_sun_in_view(frame);
+    if (render.bloom)
+        render_scene_target(v->width, v->height);
 }
 
 /* Only the texels of the shadow map a visible point can read are drawn
@@ -385,9 +421,8 @@ static void render_draw_sky(void)
     if (!render.sky_pending)
         return;
     render.sky_pending = false;
-    vec3 forward = vec3_normalize(vec3_sub(f->target, f->eye));
-    vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
-    vec3 up = vec3_cross(right, forward);
+    vec3 forward, right, up;
+    render_camera_axes(f, &forward, &right, &up);
     float tan_y = tanf(f->fov_y * 0.5f), aspect = (float)f->viewport.width / (float)f->viewport.height;
     right = vec3_scale(right, tan_y * aspect);
     up = vec3_scale(up, tan_y);
@@ -416,10 +451,21 @@ void render_color_pass(void)
 {
     const render_frame *f = &render.frame;
     render.pass = RENDER_PASS_COLOR;
+    const gfx_viewport *v = &f->viewport;
     glDisable(GL_POLYGON_OFFSET_FILL);
-    glBindFramebuffer(GL_FRAMEBUFFER, render.scene_framebuffer);
-    glViewport(0, 0, f->viewport.width, f->viewport.height);
-    glDisable(GL_SCISSOR_TEST);
+    if (render.bloom) {
+        glBindFramebuffer(GL_FRAMEBUFFER, render.scene_framebuffer);
+        glViewport(0, 0, v->width, v->height);
+        glDisable(GL_SCISSOR_TEST);
+    } else {
+        /* Straight into the picture's viewport, the scissor keeping the
+         * clear and wide points in it. What lands in its alpha is never
+         * shown: the screens are opaque, a readback sets it to 1. */
+        glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)render.target_framebuffer);
+        glViewport(v->x, v->y, v->width, v->height);
+        glScissor(v->x, v->y, v->width, v->height);
+        glEnable(GL_SCISSOR_TEST);
+    }
     glClearColor(f->horizon.x, f->horizon.y, f->horizon.z, 0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -448,7 +494,7 @@ void render_color_pass(void)
 }
 
 /* The scene, bloomed, into the picture's viewport of the framebuffer
- * that was bound at render_begin. */
+ * that was bound at render_begin (where it is not there already). */
 void render_end(void)
 {
     const gfx_viewport *v = &render.frame.viewport;
@@ -457,6 +503,9 @@ void render_end(void)
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
+    glDisable(GL_SCISSOR_TEST);
+    if (!render.bloom)
+        return;
     glBindFramebuffer(GL_FRAMEBUFFER, (GLuint)render.target_framebuffer);
     glViewport(v->x, v->y, v->width, v->height);
     glActiveTexture(GL_TEXTURE0);
