@@ -176,7 +176,12 @@ static void gfx_mipmap_halve(uint8_t *rgba, int *size)
 GLuint gfx_texture_3d(int width, int height, int depth, uint8_t *rgba)
 {
     GLuint texture = gfx_texture_begin(GL_TEXTURE_3D);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    /* Each sample from the one nearest level: trilinear filtering between
+     * two 3-D levels reads 16 texels, and on llvmpipe the terrain's two
+     * samples a pixel cost a frame about 4 ms more. The textures tint
+     * gently, so the step between levels does not show (stills >= 54 dB
+     * against trilinear). */
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_REPEAT);
