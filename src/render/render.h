@@ -5,9 +5,9 @@
  * the colour pass into the scene target (objects; the sky behind the opaque
  * ones once they are in the depth buffer; transparent ones last), then
  * render_end, which adds the bloom and puts the picture into the
- * framebuffer bound at render_begin (a frame without the sun in view, which
- * has nothing to bloom, draws its colour pass there directly), then the 2-D layer (text on the
- * screen, fills, the precalc bar). Nothing
+ * framebuffer bound at render_begin (a frame without the sun in view has
+ * nothing to bloom: its colour pass draws there directly), then the 2-D
+ * layer (text on the screen, fills, the precalc bar). Nothing
  * outside gfx/ and render/ touches GL: objects call render_mesh /
  * render_points / render_glyphs / render_text, so the same draw function
  * serves both passes, and the frame composes its screens with the 2-D
