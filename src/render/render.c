@@ -333,11 +333,13 @@ static bool render_sun_in_view(const render_frame *f)
     vec3 forward, right, up;
     render_camera_axes(f, &forward, &right, &up);
     float aspect = (float)f->viewport.width / (float)(f->viewport.height > 0 ? f->viewport.height : 1);
-    float half_y = f->fov_y * 0.5f, half_x = atanf(tanf(half_y) * aspect), reach = sinf(RENDER_SUN_DISC_RAD);
+    float tan_y = tanf(f->fov_y * 0.5f), tan_x = tan_y * aspect, reach = sinf(RENDER_SUN_DISC_RAD);
     vec3 sun = f->sun_direction;
     float ahead = vec3_dot(sun, forward);
-    return f->sky && fabsf(vec3_dot(sun, right)) * cosf(half_x) - ahead * sinf(half_x) < reach &&
-           fabsf(vec3_dot(sun, up)) * cosf(half_y) - ahead * sinf(half_y) < reach;
+    /* A direction at angle a outside a side plane (half-angle h) has
+     * (across - ahead * tan h) * cos h = sin a, and 1 / cos h is the root. */
+    return f->sky && fabsf(vec3_dot(sun, right)) - ahead * tan_x < reach * sqrtf(1 + tan_x * tan_x) &&
+           fabsf(vec3_dot(sun, up)) - ahead * tan_y < reach * sqrtf(1 + tan_y * tan_y);
 }
 
 void render_begin(const render_frame *frame)
