@@ -67,8 +67,8 @@ const story_camera_key story_camera_keys[] = {
      * and look round an empty land */
     {13, STORY_CUT | STORY_FADE_WHITE, {93.4f, 1.5f, -36}, {103.3f, 0.6f, -42}},
     {14, 0, {93.6f, 1.6f, -36.2f}, {103.3f, 0.6f, -42}},
-    {14, STORY_CUT, {96.3f, 0.9f, -37.8f}, {101, 0.6f, -40.6f}},
-    {17, 0, {96, 1.0f, -37.6f}, {101, 0.6f, -40.6f}},
+    {14, STORY_CUT, {92.5f, 2.6f, -33.5f}, {112, 0.5f, -48}},
+    {17, 0, {92, 2.9f, -33.2f}, {112, 0.6f, -48}},
     {17, STORY_CUT, {93, 1.9f, -35.5f}, {124.6f, 1.5f, -55}},
     {19, 0, {92, 2.3f, -34.5f}, {124.6f, 1.8f, -55}},
     /* journey: bent into a blizzard, the footprints behind them: from
@@ -89,9 +89,9 @@ const story_camera_key story_camera_keys[] = {
     {41, 0, {86, 2.2f, 20}, {83, 2.5f, -4}},
     /* memory: searching along the shore, finding the marked spot, and a
      * cut to the side as they step into it and the bar of the fall comes */
-    {41, FOLLOW | STORY_FADE_BLACK, {2, 0.4f, -6.5f}, {0, 0.1f, 8}},
-    {45, 0, {1.5f, 0.5f, -6}, {0, 0, 6}},
-    {46.5f, 0, {1.5f, 0.6f, -6}, {0, 0, 6}},
+    {41, FOLLOW | STORY_FADE_BLACK, {3.5f, 0.9f, -5}, {-1.2f, 0.9f, 8}},
+    {45, 0, {3.2f, 0.9f, -4.6f}, {-1, 0.7f, 6}},
+    {46.5f, 0, {3, 0.9f, -4.5f}, {-0.8f, 0.6f, 6}},
     {46.5f, FOLLOW, {-4, 1.6f, 0.5f}, {0, -0.8f, 1}},
     {47, 0, {-3.5f, 1.8f, 0.5f}, {0, -1.8f, 0.5f}},
     /* fall: turning over and over with the narrator, the ones and zeros
@@ -132,7 +132,7 @@ const story_narrator_key story_narrator_keys[] = {
     /* wilderness: lying where they fell, sitting up, standing to look
      * round */
     {13, STORY_CUT, STORY_POSE_LYING, {100, 0, -40}, 120},
-    {14, STORY_CUT, STORY_POSE_SITTING, {100, -0.8f, -40}, 300},
+    {14, STORY_CUT, STORY_POSE_SITTING, {100, -0.8f, -40}, 120},
     {17, STORY_CUT, STORY_POSE_LOOKING, {100, 0, -40}, 120},
     /* journey: round the pond bent into the blizzard, slipping on the
      * ice, on through the snow */

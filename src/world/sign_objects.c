@@ -16,7 +16,7 @@
 #define MEMORY_X 28.0f
 #define MEMORY_Z 34.0f
 #define MEMORY_HALF_M 2.0f
-#define MEMORY_LABEL_HEIGHT_M 0.5f
+#define MEMORY_LABEL_HEIGHT_M 1.0f
 
 #define DIGIT_TWO_HEIGHT_M 24.0f
 
@@ -55,7 +55,7 @@ static void memory_marker_draw(const model *m, const scene_view *view, const mod
         mat4 placement = mat4_placement(vec3_add(m->position, edge), yaw, 0, 1);
         render_text(garbage[side], &placement, 0.3f, green);
     }
-    vec3 above = vec3_add(m->position, vec3_make(0, 2.2f, 0));
+    vec3 above = vec3_add(m->position, vec3_make(0, 2.8f, 0));
     float yaw = world_label_yaw(above, view);
     mat4 label = mat4_placement(above, yaw, 0, 1);
     render_text("UNINITIALIZED MEMORY", &label, MEMORY_LABEL_HEIGHT_M, white);
