@@ -86,7 +86,7 @@ static void narrator_step(model *m, float dt, void *context)
  * points on the snow, in the order they are made. */
 #define FOOTPRINT_MAX 160
 #define FOOTPRINT_STEP_S 0.5556f        /* a step: half a stride (stage/narrator.c) */
-#define FOOTPRINT_SIZE_M 0.26f
+#define FOOTPRINT_SIZE_M 0.36f
 #define FOOTPRINT_SIDE_M 0.11f          /* either side of the path */
 #define FOOTPRINT_LIFT_M 0.03f          /* above the snow, so it shows */
 
@@ -130,7 +130,7 @@ static void narrator_draw(const model *m, const scene_view *view, const model_fr
     int made = 0;
     while (made < footprint_count && footprint_seconds[made] <= view->time_seconds)
         made++;
-    const float pressed[4] = {0.36f, 0.4f, 0.52f, 0.8f};
+    const float pressed[4] = {0.24f, 0.28f, 0.4f, 0.9f};
     render_points(footprints, sizeof footprints[0], made, pressed);
     stage_narrator narrator = stage_narrator_at(view->time_seconds);
     if (!narrator.shown)

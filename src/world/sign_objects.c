@@ -6,6 +6,7 @@
 #include <math.h>
 
 #include "stage/land.h"
+#include "story/story.h"
 
 /* The missing-model cube. */
 #define CUBE_HALF_SIZE_M 2.5f     /* chalet-sized: 5 m a side */
@@ -55,6 +56,10 @@ static void memory_marker_draw(const model *m, const scene_view *view, const mod
         mat4 placement = mat4_placement(vec3_add(m->position, edge), yaw, 0, 1);
         render_text(garbage[side], &placement, 0.3f, green);
     }
+    /* The label comes up as the search finds the spot: big enough to read
+     * across the snow, it would give the place away on the journey. */
+    if (story_beat_at(view->time_seconds) != BEAT_MEMORY)
+        return;
     vec3 above = vec3_add(m->position, vec3_make(0, 2.8f, 0));
     float yaw = world_label_yaw(above, view);
     mat4 label = mat4_placement(above, yaw, 0, 1);
