@@ -13,6 +13,7 @@
 #define PROPELLER_RAD_S 60.0f
 #define PROPELLER_WIND_DOWN_S 1.5f  /* the dead engine's propeller stops */
 #define NARRATOR_JUMP_SPEED_M_S 2.5f    /* out of the door, on top of the plane's speed */
+#define NARRATOR_DRAG_S 0.9f            /* the air slows them in this long */
 #define NARRATOR_SCALE 1.0f             /* the figure (scene/figure.h) is built life-size */
 
 float stage_plane_yaw_at(float seconds)
@@ -67,8 +68,12 @@ bool stage_narrator_pose_at(float seconds, mat4 *pose)
     vec3 forward = vec3_make(r[8], r[9], r[10]);
     vec3 velocity = vec3_add(vec3_scale(forward, PLANE_CIRCLE_RADIUS_M * PLANE_TURN_RAD_S),
                              vec3_scale(out, NARRATOR_JUMP_SPEED_M_S));
-    vec3 p = vec3_add(door, vec3_scale(velocity, since));
-    p.y -= 0.5f * 9.81f * since * since;
+    /* The air brakes a spread-eagled body: the speed out of the door dies
+     * away and the fall tends to its terminal speed (linear drag), so
+     * they drop below and behind the plane, not out of the picture. */
+    float slowed = NARRATOR_DRAG_S * (1 - expf(-since / NARRATOR_DRAG_S));
+    vec3 p = vec3_add(door, vec3_scale(velocity, slowed));
+    p.y -= 9.81f * NARRATOR_DRAG_S * (since - slowed);
     *pose = mat4_placement(p, since * 3.0f, since * 2.2f, NARRATOR_SCALE);
     return true;
 }

@@ -168,10 +168,11 @@ stage_narrator stage_narrator_at(float seconds)
     stage_narrator n = {.shown = pose != STORY_POSE_HIDDEN,
                         .walking = pose == STORY_POSE_WALKING || pose == STORY_POSE_BRAVING,
                         .pose = narrator_figure(pose, seconds)};
-    /* Out of the plane's door (no camera rides along: the prologue's
-     * shots fly with the plane). */
+    /* Out of the plane's door; a camera falling with them keeps the
+     * plane's heading at the jump and leaves the tumble out. */
     if (pose == STORY_POSE_JUMPING && stage_narrator_pose_at(seconds, &n.placement)) {
-        n.carrier = n.placement;
+        vec3 at = vec3_make(n.placement.m[12], n.placement.m[13], n.placement.m[14]);
+        n.carrier = mat4_placement(at, stage_plane_yaw_at(STORY_BAR_SECONDS(STORY_NARRATOR_JUMPS_BAR)), 0, 1);
         return n;
     }
     bool airborne = narrator_airborne(story_narrator_keys[run.first].pose);

@@ -48,9 +48,12 @@ const story_camera_key story_camera_keys[] = {
      * engine as it fails and smokes, and the door the narrator jumps from
      * at the jump (the plane's own space: x left, z ahead) */
     {0, STORY_CUT | STORY_FOLLOW_PLANE, {5, 3, -16}, {0, 0.5f, 8}},
-    {2.5f, 0, {9, 2.5f, -9}, {0, 0, 4}},
-    {2.5f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
+    {1.25f, 0, {9, 2.5f, -9}, {0, 0, 4}},
+    {1.25f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
     {STORY_NARRATOR_JUMPS_BAR, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
+    {STORY_NARRATOR_JUMPS_BAR, FOLLOW, {7, -3.5f, -8}, {-1, 3, 8}},
+    {3.75f, 0, {7.5f, -3.5f, -8.5f}, {-1, 4, 8}},
+    {3.75f, STORY_CUT | STORY_FOLLOW_PLANE, {10, 1.5f, 1}, {0.6f, 0, 0}},
     {6, 0, {13, 2.5f, -6}, {2, -6, 2}},
     /* flight: riding along with the narrator under the canopy, up the
      * valley past the eastern peaks (the narrator's space: x left, z

@@ -19,8 +19,8 @@
 
 /* The prologue's two moments the flight is built on: the engine fails,
  * then the narrator jumps out of the plane (stage/flight.h). */
-#define STORY_ENGINE_FAILS_BAR 2.0f
-#define STORY_NARRATOR_JUMPS_BAR 4.5f
+#define STORY_ENGINE_FAILS_BAR 1.0f
+#define STORY_NARRATOR_JUMPS_BAR 2.25f
 
 /* Film time of a bar (and a beat inside it), in seconds. */
 #define STORY_BAR_SECONDS(bar) ((bar) * STORY_SECONDS_PER_BAR)
