@@ -128,8 +128,8 @@ const story_narrator_key story_narrator_keys[] = {
     {STORY_NARRATOR_JUMPS_BAR, STORY_CUT, STORY_POSE_JUMPING, {0, 0, 0}, 0},
     /* flight: weaving north up the valley, low over the snow */
     {6, STORY_CUT, STORY_POSE_HANGING, {60, 55, -300}, 0},
-    {8, 0, STORY_POSE_HANGING, {118, 45, -215}, 0},
-    {10, 0, STORY_POSE_HANGING, {72, 36, -135}, 0},
+    {8, 0, STORY_POSE_HANGING, {118, 30, -215}, 0},
+    {10, 0, STORY_POSE_HANGING, {72, 20, -135}, 0},
     {12, 0, STORY_POSE_FALLING, {104, 26, -62}, 0},
     {13, 0, STORY_POSE_FALLING, {86, 0, -20}, 0},
     /* wilderness: lying where they fell, sitting up, standing to look
