@@ -81,7 +81,7 @@ static const struct {
     double seconds;
 } film_objects[] = {
     {"terrain", 5}, {"grass", 5}, {"bushes", 5}, {"stone", 5}, {"plane", 5}, {"propeller", 5},
-    {"smoke", 8}, {"narrator", 11.5}, {"missing-mesh-cube", 5}, {"memory-marker", 5}, {"flag-pole", 5},
+    {"smoke", 8}, {"narrator", 7}, {"missing-mesh-cube", 5}, {"memory-marker", 5}, {"flag-pole", 5},
     {"flag", 5}, {"binary-rain", 5}, {"digit-two", 5}, {"ice", 5}, {"snow", 5},
 };
 #define FILM_OBJECT_COUNT (int)(sizeof film_objects / sizeof film_objects[0])

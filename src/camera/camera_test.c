@@ -3,11 +3,16 @@
 #include <setjmp.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include <math.h>
+#include <stdbool.h>
+#include <string.h>
 
 #include "camera/camera.h"
+#include "stage/flight.h"
 #include "stage/land.h"
 #include "stage/narrator.h"
 #include "story/story.h"
+#include "text/font.h"
 
 #define SAMPLE_S 0.002f
 #define MAX_SPEED_M_S 120.0f      /* the fast low flight is the quickest shot */
@@ -16,6 +21,14 @@
 #define FILM_FOV_Y_RAD 0.9f             /* the film's lens (frame.c) */
 #define FILM_ASPECT (16.0f / 9.0f)
 #define IN_FRAME_MIN_SHARE 0.9f
+#define PICTURE_ROWS 360                /* the stills a viewer is shown */
+#define ABOVE_CAPTIONS_NDC (-0.35f)     /* the caption band is the picture's lowest 30 % */
+#define MIDDLE_FROM 0.4f                /* a beat's middle, as the blind test draws its stills */
+#define MIDDLE_TO 0.6f
+#define LABEL_MIN_LETTER_ROWS 9.0f      /* the label's letters readable at 640x360 */
+#define WIDE_SHOT_MIN_M 8.0f            /* the wilderness: the narrator small in the snowfield */
+#define TRAIL_STEP_S 0.5556f            /* a step (the footprints, world/flight_objects.c) */
+#define TRAIL_MIN_PRINTS 8              /* of the last ten steps, in the picture */
 
 static void camera_keys_run_forward_and_start_with_a_cut(void **state)
 {
@@ -125,6 +138,143 @@ static void the_narrator_is_in_frame_from_the_flight_to_the_landing(void **state
     }
 }
 
+/* A point as the camera of film time t shows it: x and y in -1..1 across
+ * the picture (y up), and its depth; behind the camera, depth <= 0. */
+typedef struct screen_point {
+    float x, y, depth;
+} screen_point;
+
+static screen_point on_screen(const camera_pose *pose, vec3 p)
+{
+    float tan_y = tanf(FILM_FOV_Y_RAD * 0.5f), tan_x = tan_y * FILM_ASPECT;
+    vec3 forward = vec3_normalize(vec3_sub(pose->target, pose->eye));
+    vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
+    vec3 up = vec3_cross(right, forward);
+    vec3 to = vec3_sub(p, pose->eye);
+    float depth = vec3_dot(to, forward);
+    if (depth <= 0)
+        return (screen_point){0, 0, depth};
+    return (screen_point){vec3_dot(to, right) / (depth * tan_x), vec3_dot(to, up) / (depth * tan_y), depth};
+}
+
+/* In the picture a viewer sees: in front, inside it and above the
+ * captions. */
+static bool seen_above_captions(screen_point s)
+{
+    return s.depth > 0.3f && fabsf(s.x) < 1 && s.y < 1 && s.y > ABOVE_CAPTIONS_NDC;
+}
+
+static vec3 narrator_middle(float t)
+{
+    const float *m = stage_narrator_at(t).placement.m;
+    return vec3_make(m[12], m[13], m[14]);
+}
+
+static float beat_point(int beat, float share)
+{
+    float start = story_beat_start_seconds(beat);
+    return start + share * (story_beat_end_seconds(beat) - start);
+}
+
+/* The bail-out: through the prologue's middle the smoking plane and the
+ * narrator out of its door are both in the picture. */
+static void the_prologue_shows_the_plane_and_the_narrator_bailing_out(void **state)
+{
+    for (float t = beat_point(BEAT_PROLOGUE, MIDDLE_FROM); t <= beat_point(BEAT_PROLOGUE, MIDDLE_TO); t += 0.1f) {
+        stage_narrator n = stage_narrator_at(t);
+        camera_pose pose = camera_pose_at(t);
+        mat4 plane = stage_plane_matrix_at(t);
+        screen_point plane_at = on_screen(&pose, vec3_make(plane.m[12], plane.m[13], plane.m[14]));
+        screen_point narrator_at = on_screen(&pose, narrator_middle(t));
+        if (!n.shown || !seen_above_captions(plane_at) || !seen_above_captions(narrator_at))
+            print_error("t %.2f: narrator %s at %.2f %.2f, plane at %.2f %.2f\n", t, n.shown ? "shown" : "hidden",
+                        narrator_at.x, narrator_at.y, plane_at.x, plane_at.y);
+        assert_true(n.shown && stage_engine_failed_at(t));
+        assert_true(seen_above_captions(plane_at) && seen_above_captions(narrator_at));
+    }
+}
+
+/* Alone in the wilderness: the middle of the beat is a wide shot, the
+ * narrator far off in the picture. */
+static void the_wilderness_is_a_wide_shot_of_the_narrator_alone(void **state)
+{
+    for (float t = beat_point(BEAT_WILDERNESS, MIDDLE_FROM); t <= beat_point(BEAT_WILDERNESS, MIDDLE_TO); t += 0.1f) {
+        camera_pose pose = camera_pose_at(t);
+        screen_point at = on_screen(&pose, narrator_middle(t));
+        assert_true(seen_above_captions(at));
+        assert_true(at.depth >= WIDE_SHOT_MIN_M);
+    }
+}
+
+/* The journey: the trail they leave is in the picture with them (where
+ * they walked in the last steps, on the snow). */
+static void the_journey_shows_the_trail_behind_the_narrator(void **state)
+{
+    int fewest = 10;
+    for (float t = beat_point(BEAT_JOURNEY, MIDDLE_FROM); t <= beat_point(BEAT_JOURNEY, MIDDLE_TO); t += 0.25f) {
+        camera_pose pose = camera_pose_at(t);
+        assert_true(seen_above_captions(on_screen(&pose, narrator_middle(t))));
+        int prints = 0;
+        for (int step = 1; step <= 10; step++) {
+            vec3 was = narrator_middle(t - step * TRAIL_STEP_S);
+            prints += seen_above_captions(on_screen(&pose, vec3_make(was.x, stage_floor_height(was.x, was.z), was.z)));
+        }
+        if (prints < TRAIL_MIN_PRINTS)
+            print_error("t %.2f: %d of the last 10 steps in the picture\n", t, prints);
+        assert_true(prints >= TRAIL_MIN_PRINTS);
+        fewest = prints < fewest ? prints : fewest;
+    }
+    print_message("# journey: at least %d of the last 10 steps in the picture\n", fewest);
+}
+
+/* The memory beat's label (every character one cell of the font) reads: through the beat's middle it is whole in
+ * the picture above the captions, its letters tall enough, and the
+ * narrator's head and shoulders do not cover it. */
+static void the_memory_label_reads_clear_of_the_narrator(void **state)
+{
+    const char *label = "UNINITIALIZED MEMORY";
+    float width_m = (float)strlen(label) * FONT_CELL_W * STAGE_MEMORY_LABEL_HEIGHT_M / FONT_CELL_H;
+    vec3 centre = vec3_make(STAGE_MEMORY_X,
+                            stage_ground_height(STAGE_MEMORY_X, STAGE_MEMORY_Z) + STAGE_MEMORY_LABEL_ABOVE_M,
+                            STAGE_MEMORY_Z);
+    for (float t = beat_point(BEAT_MEMORY, MIDDLE_FROM); t <= beat_point(BEAT_MEMORY, MIDDLE_TO); t += 0.1f) {
+        camera_pose pose = camera_pose_at(t);
+        /* The label turns to face the camera. */
+        vec3 facing = vec3_normalize(vec3_make(pose.eye.x - centre.x, 0, pose.eye.z - centre.z));
+        vec3 along = vec3_make(facing.z * width_m * 0.5f, 0, -facing.x * width_m * 0.5f);
+        float label_box[4] = {1, 1, -1, -1}, body_box[4] = {1, 1, -1, -1};   /* x0 y0 x1 y1 */
+        for (int corner = 0; corner < 4; corner++) {
+            vec3 p = vec3_add(centre, vec3_scale(along, corner & 1 ? 1 : -1));
+            p.y += (corner & 2 ? 0.5f : -0.5f) * STAGE_MEMORY_LABEL_HEIGHT_M;
+            screen_point s = on_screen(&pose, p);
+            assert_true(seen_above_captions(s));
+            label_box[0] = fminf(label_box[0], s.x), label_box[1] = fminf(label_box[1], s.y);
+            label_box[2] = fmaxf(label_box[2], s.x), label_box[3] = fmaxf(label_box[3], s.y);
+        }
+        float letter_rows = (label_box[3] - label_box[1]) * 0.5f * PICTURE_ROWS;
+        if (letter_rows < LABEL_MIN_LETTER_ROWS)
+            print_error("t %.2f: the label's letters %.1f rows tall\n", t, letter_rows);
+        assert_true(letter_rows >= LABEL_MIN_LETTER_ROWS);
+        /* Head and shoulders: a box from the pelvis up, the figure's own
+         * space (scene/figure.h). */
+        stage_narrator n = stage_narrator_at(t);
+        for (int corner = 0; corner < 8; corner++) {
+            vec3 p = vec3_make(corner & 1 ? 0.35f : -0.35f, corner & 2 ? FIGURE_HEIGHT_M - FIGURE_LEG_M : 0.3f,
+                               corner & 4 ? 0.25f : -0.25f);
+            screen_point s = on_screen(&pose, mat4_transform_point(&n.placement, p));
+            body_box[0] = fminf(body_box[0], s.x), body_box[1] = fminf(body_box[1], s.y);
+            body_box[2] = fmaxf(body_box[2], s.x), body_box[3] = fmaxf(body_box[3], s.y);
+        }
+        bool covered = body_box[0] < label_box[2] && label_box[0] < body_box[2] && body_box[1] < label_box[3] &&
+                       label_box[1] < body_box[3];
+        if (covered)
+            print_error("t %.2f: the narrator (%.2f..%.2f, %.2f..%.2f) covers the label (%.2f..%.2f, %.2f..%.2f)\n", t,
+                        body_box[0], body_box[2], body_box[1], body_box[3], label_box[0], label_box[2], label_box[1],
+                        label_box[3]);
+        assert_false(covered);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -133,6 +283,10 @@ int main(void)
         cmocka_unit_test(camera_stays_above_the_snow),
         cmocka_unit_test(the_fall_turns_the_camera_over),
         cmocka_unit_test(the_narrator_is_in_frame_from_the_flight_to_the_landing),
+        cmocka_unit_test(the_prologue_shows_the_plane_and_the_narrator_bailing_out),
+        cmocka_unit_test(the_wilderness_is_a_wide_shot_of_the_narrator_alone),
+        cmocka_unit_test(the_journey_shows_the_trail_behind_the_narrator),
+        cmocka_unit_test(the_memory_label_reads_clear_of_the_narrator),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }

@@ -17,6 +17,13 @@
  * the middle of the map. */
 #define STAGE_CLEARING_X 84.0f
 #define STAGE_CLEARING_Z (-4.0f)
+/* The square of uninitialised memory by the shore, and the engine's label
+ * over it: where it floats and how tall its letters are, so the camera
+ * can frame it clear of the narrator. */
+#define STAGE_MEMORY_X 28.0f
+#define STAGE_MEMORY_Z 34.0f
+#define STAGE_MEMORY_LABEL_ABOVE_M 2.8f
+#define STAGE_MEMORY_LABEL_HEIGHT_M 1.0f
 
 typedef struct stage_land {
     terrain ground;

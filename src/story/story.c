@@ -53,8 +53,8 @@ const story_camera_key story_camera_keys[] = {
     {STORY_NARRATOR_JUMPS_BAR, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
     {STORY_NARRATOR_JUMPS_BAR, FOLLOW, {7, -3.5f, -8}, {-1, 3, 8}},
     {3.75f, 0, {7.5f, -3.5f, -8.5f}, {-1, 4, 8}},
-    {3.75f, STORY_CUT | STORY_FOLLOW_PLANE, {10, 1.5f, 1}, {0.6f, 0, 0}},
-    {6, 0, {13, 2.5f, -6}, {2, -6, 2}},
+    {3.75f, STORY_CUT | STORY_FOLLOW_PLANE, {11, -3, -3}, {0, 1, 3}},
+    {6, 0, {13, -2, -8}, {0, 0.5f, 2}},
     /* flight: riding along with the narrator under the canopy, up the
      * valley past the eastern peaks (the narrator's space: x left, z
      * ahead), then looking down as the canopy folds and they fall */
@@ -70,8 +70,8 @@ const story_camera_key story_camera_keys[] = {
      * and look round an empty land */
     {13, STORY_CUT | STORY_FADE_WHITE, {93.4f, 1.5f, -36}, {103.3f, 0.6f, -42}},
     {14, 0, {93.6f, 1.6f, -36.2f}, {103.3f, 0.6f, -42}},
-    {14, STORY_CUT, {92.5f, 2.6f, -33.5f}, {112, 0.5f, -48}},
-    {17, 0, {92, 2.9f, -33.2f}, {112, 0.6f, -48}},
+    {14, STORY_CUT, {92.5f, 1.7f, -33.5f}, {117, 1.8f, -41}},
+    {17, 0, {92, 1.9f, -33.2f}, {117, 1.8f, -41}},
     {17, STORY_CUT, {93, 1.9f, -35.5f}, {124.6f, 1.5f, -55}},
     {19, 0, {92, 2.3f, -34.5f}, {124.6f, 1.8f, -55}},
     /* journey: bent into a blizzard, the footprints behind them: from
@@ -126,6 +126,8 @@ const story_narrator_key story_narrator_keys[] = {
     /* bar, cut, pose, at (x, pelvis above standing, z), yaw (degrees) */
     {0, STORY_CUT, STORY_POSE_HIDDEN, {0, 0, 0}, 0},
     {STORY_NARRATOR_JUMPS_BAR, STORY_CUT, STORY_POSE_JUMPING, {0, 0, 0}, 0},
+    /* far below the plane, out of its shots, until the canopy opens */
+    {3.75f, STORY_CUT, STORY_POSE_HIDDEN, {0, 0, 0}, 0},
     /* flight: weaving north up the valley, low over the snow */
     {6, STORY_CUT, STORY_POSE_HANGING, {60, 55, -300}, 0},
     {8, 0, STORY_POSE_HANGING, {118, 30, -215}, 0},

@@ -14,10 +14,7 @@
 
 /* A square of nothing in the snow, fenced by garbage bytes, with the
  * engine's label: where the narrator steps out of the world. */
-#define MEMORY_X 28.0f
-#define MEMORY_Z 34.0f
 #define MEMORY_HALF_M 2.0f
-#define MEMORY_LABEL_HEIGHT_M 1.0f
 
 #define DIGIT_TWO_HEIGHT_M 24.0f
 
@@ -39,7 +36,7 @@ static void build_memory_marker(geometry *g)
 
 static void memory_marker_reset(model *m, void *context)
 {
-    model_place(m, vec3_make(MEMORY_X, stage_ground_height(MEMORY_X, MEMORY_Z), MEMORY_Z));
+    model_place(m, vec3_make(STAGE_MEMORY_X, stage_ground_height(STAGE_MEMORY_X, STAGE_MEMORY_Z), STAGE_MEMORY_Z));
 }
 
 static void memory_marker_draw(const model *m, const scene_view *view, const model_frame *frame)
@@ -60,10 +57,10 @@ static void memory_marker_draw(const model *m, const scene_view *view, const mod
      * across the snow, it would give the place away on the journey. */
     if (story_beat_at(view->time_seconds) != BEAT_MEMORY)
         return;
-    vec3 above = vec3_add(m->position, vec3_make(0, 2.8f, 0));
+    vec3 above = vec3_add(m->position, vec3_make(0, STAGE_MEMORY_LABEL_ABOVE_M, 0));
     float yaw = world_label_yaw(above, view);
     mat4 label = mat4_placement(above, yaw, 0, 1);
-    render_text("UNINITIALIZED MEMORY", &label, MEMORY_LABEL_HEIGHT_M, white);
+    render_text("UNINITIALIZED MEMORY", &label, STAGE_MEMORY_LABEL_HEIGHT_M, white);
 }
 
 static const model_class memory_marker_class = {MODEL_NAME("memory-marker") memory_marker_reset, 0, memory_marker_draw, 0};
