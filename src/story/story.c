@@ -51,10 +51,10 @@ const story_camera_key story_camera_keys[] = {
     {1.25f, 0, {9, 2.5f, -9}, {0, 0, 4}},
     {1.25f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
     {STORY_NARRATOR_JUMPS_BAR, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
-    {STORY_NARRATOR_JUMPS_BAR, FOLLOW, {7, -3.5f, -8}, {-1, 3, 8}},
-    {3.75f, 0, {7.5f, -3.5f, -8.5f}, {-1, 4, 8}},
-    {3.75f, STORY_CUT | STORY_FOLLOW_PLANE, {11, -3, -3}, {0, 1, 3}},
-    {6, 0, {13, -2, -8}, {0, 0.5f, 2}},
+    {STORY_NARRATOR_JUMPS_BAR, FOLLOW, {7, -6, -8}, {-1, 4.5f, 8}},
+    {3.75f, 0, {7.5f, -6, -8.5f}, {-1, 5.5f, 8}},
+    {3.75f, STORY_CUT | STORY_FOLLOW_PLANE, {7.5f, 1.2f, 1}, {0.3f, -0.3f, -1}},
+    {6, 0, {10, 2.2f, -4}, {1.5f, -4, 0}},
     /* flight: riding along with the narrator under the canopy, up the
      * valley past the eastern peaks (the narrator's space: x left, z
      * ahead), then looking down as the canopy folds and they fall */
@@ -82,8 +82,8 @@ const story_camera_key story_camera_keys[] = {
     {22.5f, 0, {3.2f, 0.5f, 2.6f}, {0, 0.1f, -1}},
     {22.5f, STORY_CUT, {33, 1.0f, 20}, {37.6f, 0.3f, 14.6f}},
     {24.5f, 0, {33.5f, 1.2f, 20.5f}, {38, 0.5f, 14.2f}},
-    {24.5f, FOLLOW, {2.5f, 1.6f, 4}, {-0.3f, -0.6f, -3}},
-    {30, 0, {2.7f, 1.6f, 4.1f}, {-0.3f, -0.6f, -3}},
+    {24.5f, FOLLOW, {4.5f, 1.9f, 1.8f}, {-1, -0.5f, -3}},
+    {30, 0, {4.6f, 1.9f, 1.7f}, {-1, -0.5f, -3}},
     {30, FOLLOW, {2.5f, 0.9f, 4.5f}, {0, 0, -1}},
     {34, 0, {2.2f, 0.9f, 4.8f}, {0, 0, -1}},
     /* missing-mesh: the placeholder where the chalet should be, the
