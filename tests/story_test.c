@@ -98,6 +98,12 @@ static void each_beat_looks_like_itself(void **state)
         } else if (!strcmp(id, "credits")) {
             assert_true(s.black > 0.8);
             assert_true(s.white > 0.01);        /* lines of credits */
+        } else if (!strcmp(id, "prologue")) {
+            /* In the air, looking up from the bail-out: sky above, the
+             * snow may be out of the picture (camera_test checks that the
+             * plane and the narrator out of it are in it). */
+            assert_true(s.bright_top > 0.5);
+            assert_true(s.magenta < 0.001);
         } else {
             /* Outdoors: light above, snow below. */
             assert_true(s.bright_top > 0.5);
