@@ -3,8 +3,8 @@
  *
  * The plane flies a fixed circle over the clearing; its engine fails at
  * STORY_ENGINE_FAILS_BAR and the propeller winds down; at
- * STORY_NARRATOR_JUMPS_BAR the narrator leaves by the cabin door and falls
- * freely. Being functions of time, not simulated state, the camera that
+ * STORY_NARRATOR_JUMPS_BAR the narrator leaves by the cabin door and falls,
+ * braked by the air. Being functions of time, not simulated state, the camera that
  * flies with the plane, the objects and every frame agree at any time.
  *
  *     mat4 plane = stage_plane_matrix_at(t);

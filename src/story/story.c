@@ -46,7 +46,11 @@ const story_camera_key story_camera_keys[] = {
     /* bar, cut, eye (x, above ground, z), target (x, above ground, z) */
     /* prologue: flying with the plane over the valley; then beside the
      * engine as it fails and smokes, and the door the narrator jumps from
-     * at the jump (the plane's own space: x left, z ahead) */
+     * at the jump (the plane's own space: x left, z ahead); falling with
+     * the narrator, looking up past them at the smoking plane flying on
+     * (their space, the plane's heading at the jump), the beat's middle,
+     * where a single frame must say "bailed out"; then beside the plane
+     * flying on alone over the haze */
     {0, STORY_CUT | STORY_FOLLOW_PLANE, {5, 3, -16}, {0, 0.5f, 8}},
     {1.25f, 0, {9, 2.5f, -9}, {0, 0, 4}},
     {1.25f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
@@ -65,9 +69,10 @@ const story_camera_key story_camera_keys[] = {
     {12.25f, 0, {2, 6, -6}, {0, -3, 3}},
     {13, 0, {2, 5, -5}, {0, -1, 2}},
     /* wilderness: come to, alone, in the snow, side-lit by the low sun:
-     * low beside them lying where they fell, the mountains beyond; low
-     * before them as they sit up; behind them as they stand, an arm up,
-     * and look round an empty land */
+     * low beside them lying where they fell, the mountains beyond; far
+     * behind them as they sit up, small in the empty snowfield, facing
+     * the sunlit mountains; behind them as they stand, an arm up, and
+     * look round an empty land */
     {13, STORY_CUT | STORY_FADE_WHITE, {93.4f, 1.5f, -36}, {103.3f, 0.6f, -42}},
     {14, 0, {93.6f, 1.6f, -36.2f}, {103.3f, 0.6f, -42}},
     {14, STORY_CUT, {92.5f, 1.7f, -33.5f}, {117, 1.8f, -41}},
@@ -76,7 +81,8 @@ const story_camera_key story_camera_keys[] = {
     {19, 0, {92, 2.3f, -34.5f}, {124.6f, 1.8f, -55}},
     /* journey: bent into a blizzard, the footprints behind them: from
      * beside and ahead; the first mishap, a slip on the ice at bar 22.5,
-     * cut to from the side; beside them, the trail behind; from ahead
+     * cut to from the side; beside and ahead of them, looking back
+     * across them at the trail they leave into the storm; from ahead
      * as they come to the clearing (the blizzard is in story_events) */
     {19, FOLLOW | STORY_FADE_BLACK, {3.5f, 0.5f, 3}, {0, 0.1f, -1}},
     {22.5f, 0, {3.2f, 0.5f, 2.6f}, {0, 0.1f, -1}},
@@ -90,8 +96,10 @@ const story_camera_key story_camera_keys[] = {
      * narrator before it */
     {34, STORY_CUT, {75, 1.7f, 19}, {84, 2.5f, -4}},
     {41, 0, {86, 2.2f, 20}, {83, 2.5f, -4}},
-    /* memory: searching along the shore, finding the marked spot, and a
-     * cut to the side as they step into it and the bar of the fall comes */
+    /* memory: searching along the shore, finding the marked spot, seen
+     * from behind and beside them so the label over it stands clear of
+     * their head; a cut to the side as they step into it and the bar of
+     * the fall comes */
     {41, FOLLOW | STORY_FADE_BLACK, {3.5f, 0.9f, -5}, {-1.2f, 0.9f, 8}},
     {45, 0, {3.2f, 0.9f, -4.6f}, {-1, 0.7f, 6}},
     {46.5f, 0, {3, 0.9f, -4.5f}, {-0.8f, 0.6f, 6}},
