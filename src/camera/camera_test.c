@@ -111,33 +111,6 @@ static void the_fall_turns_the_camera_over(void **state)
     }
 }
 
-/* Where the narrator is on the map, the camera of that moment sees them:
- * from the flight to the landing, nearly every moment they are shown
- * their middle is inside the picture, in front of the camera. */
-static void the_narrator_is_in_frame_from_the_flight_to_the_landing(void **state)
-{
-    float tan_y = tanf(FILM_FOV_Y_RAD * 0.5f), tan_x = tan_y * FILM_ASPECT;
-    for (int beat = BEAT_FLIGHT; beat <= BEAT_SEGFAULT; beat++) {
-        int shown = 0, seen = 0;
-        for (float t = story_beat_start_seconds(beat); t < story_beat_end_seconds(beat); t += 0.2f) {
-            stage_narrator n = stage_narrator_at(t);
-            if (!n.shown)
-                continue;
-            camera_pose pose = camera_pose_at(t);
-            vec3 forward = vec3_normalize(vec3_sub(pose.target, pose.eye));
-            vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
-            vec3 up = vec3_cross(right, forward);
-            vec3 to = vec3_sub(vec3_make(n.placement.m[12], n.placement.m[13], n.placement.m[14]), pose.eye);
-            float depth = vec3_dot(to, forward);
-            shown++;
-            seen += depth > 0.3f && fabsf(vec3_dot(to, right)) < depth * tan_x && fabsf(vec3_dot(to, up)) < depth * tan_y;
-        }
-        print_message("# %-12s the narrator in frame %d of %d moments\n", story_beats[beat].id, seen, shown);
-        assert_true(shown > 0);
-        assert_true(seen >= IN_FRAME_MIN_SHARE * shown);
-    }
-}
-
 /* A point as the camera of film time t shows it: x and y in -1..1 across
  * the picture (y up), and its depth; behind the camera, depth <= 0. */
 typedef struct screen_point {
@@ -174,6 +147,27 @@ static float beat_point(int beat, float share)
 {
     float start = story_beat_start_seconds(beat);
     return start + share * (story_beat_end_seconds(beat) - start);
+}
+
+/* Where the narrator is on the map, the camera of that moment sees them:
+ * from the flight to the landing, nearly every moment they are shown
+ * their middle is inside the picture, in front of the camera. */
+static void the_narrator_is_in_frame_from_the_flight_to_the_landing(void **state)
+{
+    for (int beat = BEAT_FLIGHT; beat <= BEAT_SEGFAULT; beat++) {
+        int shown = 0, seen = 0;
+        for (float t = story_beat_start_seconds(beat); t < story_beat_end_seconds(beat); t += 0.2f) {
+            if (!stage_narrator_at(t).shown)
+                continue;
+            camera_pose pose = camera_pose_at(t);
+            screen_point at = on_screen(&pose, narrator_middle(t));
+            shown++;
+            seen += at.depth > 0.3f && fabsf(at.x) < 1 && fabsf(at.y) < 1;
+        }
+        print_message("# %-12s the narrator in frame %d of %d moments\n", story_beats[beat].id, seen, shown);
+        assert_true(shown > 0);
+        assert_true(seen >= IN_FRAME_MIN_SHARE * shown);
+    }
 }
 
 /* The bail-out: through the prologue's middle the smoking plane and the
