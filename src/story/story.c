@@ -46,12 +46,19 @@ const story_camera_key story_camera_keys[] = {
     /* bar, cut, eye (x, above ground, z), target (x, above ground, z) */
     /* prologue: flying with the plane over the valley; then beside the
      * engine as it fails and smokes, and the door the narrator jumps from
-     * at the jump (the plane's own space: x left, z ahead) */
+     * at the jump (the plane's own space: x left, z ahead); falling with
+     * the narrator, looking up past them at the smoking plane flying on
+     * (their space, the plane's heading at the jump), the beat's middle,
+     * where a single frame must say "bailed out"; then beside the plane
+     * flying on alone over the haze */
     {0, STORY_CUT | STORY_FOLLOW_PLANE, {5, 3, -16}, {0, 0.5f, 8}},
-    {2.5f, 0, {9, 2.5f, -9}, {0, 0, 4}},
-    {2.5f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
+    {1.25f, 0, {9, 2.5f, -9}, {0, 0, 4}},
+    {1.25f, STORY_CUT | STORY_FOLLOW_PLANE, {8, 1.2f, 5}, {0, -0.2f, 1}},
     {STORY_NARRATOR_JUMPS_BAR, 0, {10, 1.5f, 1}, {0.6f, 0, 0}},
-    {6, 0, {13, 2.5f, -6}, {2, -6, 2}},
+    {STORY_NARRATOR_JUMPS_BAR, FOLLOW, {7, -6, -8}, {-1, 4.5f, 8}},
+    {3.75f, 0, {7.5f, -6, -8.5f}, {-1, 5.5f, 8}},
+    {3.75f, STORY_CUT | STORY_FOLLOW_PLANE, {7.5f, 1.2f, 1}, {0.3f, -0.3f, -1}},
+    {6, 0, {10, 2.2f, -4}, {1.5f, -4, 0}},
     /* flight: riding along with the narrator under the canopy, up the
      * valley past the eastern peaks (the narrator's space: x left, z
      * ahead), then looking down as the canopy folds and they fall */
@@ -62,36 +69,40 @@ const story_camera_key story_camera_keys[] = {
     {12.25f, 0, {2, 6, -6}, {0, -3, 3}},
     {13, 0, {2, 5, -5}, {0, -1, 2}},
     /* wilderness: come to, alone, in the snow, side-lit by the low sun:
-     * low beside them lying where they fell, the mountains beyond; low
-     * before them as they sit up; behind them as they stand, an arm up,
-     * and look round an empty land */
+     * low beside them lying where they fell, the mountains beyond; far
+     * behind them as they sit up, small in the empty snowfield, facing
+     * the sunlit mountains; behind them as they stand, an arm up, and
+     * look round an empty land */
     {13, STORY_CUT | STORY_FADE_WHITE, {93.4f, 1.5f, -36}, {103.3f, 0.6f, -42}},
     {14, 0, {93.6f, 1.6f, -36.2f}, {103.3f, 0.6f, -42}},
-    {14, STORY_CUT, {96.3f, 0.9f, -37.8f}, {101, 0.6f, -40.6f}},
-    {17, 0, {96, 1.0f, -37.6f}, {101, 0.6f, -40.6f}},
+    {14, STORY_CUT, {92.5f, 1.7f, -33.5f}, {117, 1.8f, -41}},
+    {17, 0, {92, 1.9f, -33.2f}, {117, 1.8f, -41}},
     {17, STORY_CUT, {93, 1.9f, -35.5f}, {124.6f, 1.5f, -55}},
     {19, 0, {92, 2.3f, -34.5f}, {124.6f, 1.8f, -55}},
     /* journey: bent into a blizzard, the footprints behind them: from
      * beside and ahead; the first mishap, a slip on the ice at bar 22.5,
-     * cut to from the side; beside them, the trail behind; from ahead
+     * cut to from the side; beside and ahead of them, looking back
+     * across them at the trail they leave into the storm; from ahead
      * as they come to the clearing (the blizzard is in story_events) */
     {19, FOLLOW | STORY_FADE_BLACK, {3.5f, 0.5f, 3}, {0, 0.1f, -1}},
     {22.5f, 0, {3.2f, 0.5f, 2.6f}, {0, 0.1f, -1}},
     {22.5f, STORY_CUT, {33, 1.0f, 20}, {37.6f, 0.3f, 14.6f}},
     {24.5f, 0, {33.5f, 1.2f, 20.5f}, {38, 0.5f, 14.2f}},
-    {24.5f, FOLLOW, {5.5f, 1.3f, -2.5f}, {0, -0.2f, 0.5f}},
-    {30, 0, {5.2f, 1.4f, -2.8f}, {0, -0.2f, 0.5f}},
+    {24.5f, FOLLOW, {4.5f, 1.9f, 1.8f}, {-1, -0.5f, -3}},
+    {30, 0, {4.6f, 1.9f, 1.7f}, {-1, -0.5f, -3}},
     {30, FOLLOW, {2.5f, 0.9f, 4.5f}, {0, 0, -1}},
     {34, 0, {2.2f, 0.9f, 4.8f}, {0, 0, -1}},
     /* missing-mesh: the placeholder where the chalet should be, the
      * narrator before it */
     {34, STORY_CUT, {75, 1.7f, 19}, {84, 2.5f, -4}},
     {41, 0, {86, 2.2f, 20}, {83, 2.5f, -4}},
-    /* memory: searching along the shore, finding the marked spot, and a
-     * cut to the side as they step into it and the bar of the fall comes */
-    {41, FOLLOW | STORY_FADE_BLACK, {2, 0.4f, -6.5f}, {0, 0.1f, 8}},
-    {45, 0, {1.5f, 0.5f, -6}, {0, 0, 6}},
-    {46.5f, 0, {1.5f, 0.6f, -6}, {0, 0, 6}},
+    /* memory: searching along the shore, finding the marked spot, seen
+     * from behind and beside them so the label over it stands clear of
+     * their head; a cut to the side as they step into it and the bar of
+     * the fall comes */
+    {41, FOLLOW | STORY_FADE_BLACK, {3.5f, 0.9f, -5}, {-1.2f, 0.9f, 8}},
+    {45, 0, {3.2f, 0.9f, -4.6f}, {-1, 0.7f, 6}},
+    {46.5f, 0, {3, 0.9f, -4.5f}, {-0.8f, 0.6f, 6}},
     {46.5f, FOLLOW, {-4, 1.6f, 0.5f}, {0, -0.8f, 1}},
     {47, 0, {-3.5f, 1.8f, 0.5f}, {0, -1.8f, 0.5f}},
     /* fall: turning over and over with the narrator, the ones and zeros
@@ -123,16 +134,18 @@ const story_narrator_key story_narrator_keys[] = {
     /* bar, cut, pose, at (x, pelvis above standing, z), yaw (degrees) */
     {0, STORY_CUT, STORY_POSE_HIDDEN, {0, 0, 0}, 0},
     {STORY_NARRATOR_JUMPS_BAR, STORY_CUT, STORY_POSE_JUMPING, {0, 0, 0}, 0},
+    /* far below the plane, out of its shots, until the canopy opens */
+    {3.75f, STORY_CUT, STORY_POSE_HIDDEN, {0, 0, 0}, 0},
     /* flight: weaving north up the valley, low over the snow */
     {6, STORY_CUT, STORY_POSE_HANGING, {60, 55, -300}, 0},
-    {8, 0, STORY_POSE_HANGING, {118, 45, -215}, 0},
-    {10, 0, STORY_POSE_HANGING, {72, 36, -135}, 0},
+    {8, 0, STORY_POSE_HANGING, {118, 30, -215}, 0},
+    {10, 0, STORY_POSE_HANGING, {72, 20, -135}, 0},
     {12, 0, STORY_POSE_FALLING, {104, 26, -62}, 0},
     {13, 0, STORY_POSE_FALLING, {86, 0, -20}, 0},
     /* wilderness: lying where they fell, sitting up, standing to look
      * round */
     {13, STORY_CUT, STORY_POSE_LYING, {100, 0, -40}, 120},
-    {14, STORY_CUT, STORY_POSE_SITTING, {100, -0.8f, -40}, 300},
+    {14, STORY_CUT, STORY_POSE_SITTING, {100, -0.8f, -40}, 120},
     {17, STORY_CUT, STORY_POSE_LOOKING, {100, 0, -40}, 120},
     /* journey: round the pond bent into the blizzard, slipping on the
      * ice, on through the snow */
