@@ -154,6 +154,17 @@ vec3 terrain_ground_point(const terrain *t, float x, float z, float above_m);
 /* terrain_ground_point for each of count points (their y is ignored). */
 void terrain_ground_path(const terrain *t, const vec3 *path, int count, float above_m, vec3 *out);
 
+/* The terrain's own shadow under a sun towards `sun` (unit length, above
+   the horizon): for every sample, the height below which a point over it
+   is hidden from the sun by the terrain (the sample's own height where it
+   is lit, more where a ridge between it and the sun is higher). Writes
+   samples^2 floats in the maps' layout. One sweep from the sun's side of
+   the map, a row (or column) at a time: each sample takes the larger of
+   its height and the value one row sunwards, interpolated between the two
+   samples the ray passes, less the sun's drop over that step. About 1 ms at
+   512 cells; the same result every run. */
+void terrain_bake_shadow(const terrain *t, vec3 sun, float *shadow_heights);
+
 /* A grid mesh of every stride-th sample (stride >= 1; 0 means 1); see the
    vertex encoding above. Vertices: (cells / stride + 1)^2, triangles twice
    the number of quads. The triangles come in square chunks of

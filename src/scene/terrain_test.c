@@ -404,6 +404,104 @@ static void ground_point_follows_the_ground_smoothly(void **state)
     free(g.buffer);
 }
 
+/* ---- the sun's shadow: the bake against a plain march along each ray */
+
+/* Suns on both sides of both axes, low and high: the sweep runs along x
+   or along z, forwards or backwards, by the sun's bearing. */
+static const vec3 test_suns[] = {
+    {-0.50f, 0.23f, -0.82f}, {0.90f, 0.30f, 0.20f}, {0.30f, 0.40f, 0.85f}, {-0.80f, 0.25f, 0.50f}};
+#define MARCH_STEP_CELLS 0.1f
+
+/* The height below which (i, j) is in the terrain's shadow, found the
+   slow way: small steps along the ray towards the sun until it leaves
+   the map, the highest ground over the ray's height along the way. */
+static float marched_shadow_height(const terrain *t, int i, int j, vec3 sun)
+{
+    float horizontal = sqrtf(sun.x * sun.x + sun.z * sun.z);
+    float dx = sun.x / horizontal, dz = sun.z / horizontal, rise = sun.y / horizontal;
+    float x = sample_x(t, i), z = sample_x(t, j), highest = sample_height(t, i, j);
+    for (float s = MARCH_STEP_CELLS * t->cell_m;; s += MARCH_STEP_CELLS * t->cell_m) {
+        float px = x + dx * s, pz = z + dz * s;
+        if (fabsf(px) > t->half_size_m || fabsf(pz) > t->half_size_m)
+            return highest;
+        float above = terrain_height_at(t, px, pz) - rise * s;
+        highest = above > highest ? above : highest;
+    }
+}
+
+/* One hill of 40 m on a flat plain: the bake matches the march within
+   0.75 m (2% of the hill; a sweep reading back one row at a time misses
+   by 3.6 m along the shadow's crest), casts a long shadow behind the hill (away from the sun)
+   and none in front of it. */
+static void shadow_bake_matches_a_march_over_a_hill(void **state)
+{
+    (void)state;
+    terrain_desc desc = {.cells = 64, .size_m = 192};
+    float *buffer = malloc(terrain_buffer_floats(&desc) * sizeof(float));
+    terrain t;
+    terrain_init(&t, &desc, buffer);
+    for (int j = 0; j < t.samples; j++)
+        for (int i = 0; i < t.samples; i++) {
+            float x = sample_x(&t, i), z = sample_x(&t, j);
+            t.smooth[i + (size_t)j * t.samples] = 0;
+            t.rough[i + (size_t)j * t.samples] = 40 * expf(-(x * x + z * z) / (2 * 15.0f * 15.0f));
+        }
+    terrain_sum(&t);
+    float *baked = malloc((size_t)t.samples * t.samples * sizeof(float));
+    for (size_t k = 0; k < sizeof test_suns / sizeof test_suns[0]; k++) {
+        vec3 sun = vec3_normalize(test_suns[k]);
+        terrain_bake_shadow(&t, sun, baked);
+        float worst = 0;
+        for (int j = 0; j < t.samples; j++)
+            for (int i = 0; i < t.samples; i++) {
+                float error = fabsf(baked[i + (size_t)j * t.samples] - marched_shadow_height(&t, i, j, sun));
+                worst = error > worst ? error : worst;
+            }
+        assert_true(worst < 0.75f);
+        /* 45 m from the top, away from the sun: deep in the shadow; the
+           same distance towards the sun: lit. */
+        float horizontal = sqrtf(sun.x * sun.x + sun.z * sun.z);
+        int behind_i = (int)lroundf(32 - sun.x / horizontal * 15), behind_j = (int)lroundf(32 - sun.z / horizontal * 15);
+        int front_i = (int)lroundf(32 + sun.x / horizontal * 15), front_j = (int)lroundf(32 + sun.z / horizontal * 15);
+        assert_true(baked[behind_i + (size_t)behind_j * t.samples] > sample_height(&t, behind_i, behind_j) + 5);
+        assert_float_equal(baked[front_i + (size_t)front_j * t.samples], sample_height(&t, front_i, front_j), 1e-4);
+    }
+    free(baked);
+    free(buffer);
+}
+
+/* On generated mountains the bake and the march agree on which samples
+   lie in shadow (more than half a metre under the shadow's height) for
+   nearly all of them, and the shadow covers a fair share of the map. */
+static void shadow_bake_matches_a_march_over_mountains(void **state)
+{
+    (void)state;
+    generated g = make_terrain((terrain_desc){.cells = SMALL_CELLS, .seed = SHIPPED_SEED});
+    const terrain *t = &g.t;
+    float *baked = malloc((size_t)t->samples * t->samples * sizeof(float));
+    for (size_t k = 0; k < sizeof test_suns / sizeof test_suns[0]; k++) {
+        vec3 sun = vec3_normalize(test_suns[k]);
+        terrain_bake_shadow(t, sun, baked);
+        int agree = 0, shadowed = 0, count = t->samples * t->samples;
+        double error = 0;
+        for (int j = 0; j < t->samples; j++)
+            for (int i = 0; i < t->samples; i++) {
+                float ground = sample_height(t, i, j), marched = marched_shadow_height(t, i, j, sun);
+                float bake = baked[i + (size_t)j * t->samples];
+                agree += (bake > ground + 0.5f) == (marched > ground + 0.5f);
+                shadowed += marched > ground + 0.5f;
+                error += fabsf(bake - marched);
+            }
+        print_message("sun %zu: agree %.4f shadowed %.3f mean error %.3f m\n", k, (double)agree / count,
+                      (double)shadowed / count, error / count);
+        assert_true(agree > 0.99 * count);
+        assert_true(shadowed > 0.05 * count);
+        assert_true(error / count < 0.3);
+    }
+    free(baked);
+    free(g.buffer);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -418,6 +516,8 @@ int main(void)
         cmocka_unit_test(mesh_covers_the_map_faces_up_and_colours_rock),
         cmocka_unit_test(chunks_cover_the_mesh_once_and_bound_their_triangles),
         cmocka_unit_test(ground_point_follows_the_ground_smoothly),
+        cmocka_unit_test(shadow_bake_matches_a_march_over_a_hill),
+        cmocka_unit_test(shadow_bake_matches_a_march_over_mountains),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }
