@@ -23,7 +23,8 @@
 
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
-        detail, detail_per_m, detail_amount, detail_offset, surface, shadow_map, shadow_texel, grade, sun_color;
+        detail, detail_per_m, detail_amount, detail_offset, surface, shadow_map, shadow_texel, grade, sun_color,
+        terrain_shadow, terrain_shadow_scale;
 } render_lit_uniforms;
 
 /* The lit shader's three programs (lit.fs.glsl): a software rasteriser
@@ -74,6 +75,8 @@ static struct {
     GLint depth_view_projection, depth_model;
     text_renderer text;
     GLuint shadow_framebuffer, shadow_texture;
+    GLuint terrain_shadow_texture;
+    float terrain_shadow_per_m;         /* its texture units per metre; 0: none this frame */
     GLuint scene_framebuffer, scene_color, scene_depth;
     int scene_width, scene_height;
     GLuint empty_vertex_array, points_vertex_array, points_buffer;
@@ -90,7 +93,7 @@ static struct {
 #define RENDER_LIT_NAMES                                                                                          \
     "u_view_projection\0u_model\0u_shadow_matrix\0u_sun_direction\0u_camera\0u_horizon\0u_tint\0"              \
     "u_fog_density\0u_unlit\0u_detail\0u_detail_per_m\0u_detail_amount\0u_detail_offset\0u_surface\0"          \
-    "u_shadow_map\0u_shadow_texel\0u_grade\0u_sun_color"
+    "u_shadow_map\0u_shadow_texel\0u_grade\0u_sun_color\0u_terrain_shadow\0u_terrain_shadow_scale"
 #define RENDER_SKY_NAMES "u_ray_forward\0u_ray_right\0u_ray_up\0u_sun_direction\0u_zenith\0u_horizon\0u_grade\0u_sun_color"
 #define RENDER_POINTS_NAMES \
     "u_view_projection\0u_camera\0u_horizon\0u_fog_density\0u_color\0u_pixels_per_metre_at_1m"
@@ -158,6 +161,13 @@ static GLuint render_framebuffer(GLenum attachment, GLuint texture)
     return framebuffer;
 }
 
+/* The terrain's shadow heights into the bound texture: half floats are
+ * filtered everywhere (GL 3.3, ES 3.0), to a quarter of a metre at 500 m. */
+static void render_terrain_shadow_image(int samples, const float *heights)
+{
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R16F, samples, samples, 0, GL_RED, GL_FLOAT, heights);
+}
+
 bool render_init(void)
 {
     memset(&render, 0, sizeof render);
@@ -188,6 +198,10 @@ bool render_init(void)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     render.shadow_framebuffer = render_framebuffer(GL_DEPTH_ATTACHMENT, render.shadow_texture);
+    /* Complete (one texel) until the terrain's shadow comes. */
+    static const float no_height = 0;
+    render.terrain_shadow_texture = render_target_texture(GL_LINEAR);
+    render_terrain_shadow_image(1, &no_height);
     const GLenum none = GL_NONE;
     glDrawBuffers(1, &none);
     glReadBuffer(GL_NONE);
@@ -237,6 +251,7 @@ void render_free(void)
     glDeleteVertexArrays(1, &render.glyph_vertex_array);
     glDeleteFramebuffers(1, &render.shadow_framebuffer);
     glDeleteTextures(1, &render.shadow_texture);
+    glDeleteTextures(1, &render.terrain_shadow_texture);
     glDeleteProgram(render.post_program);
     glDeleteFramebuffers(1, &render.scene_framebuffer);
     glDeleteTextures(1, &render.scene_color);
@@ -368,12 +383,25 @@ void render_shadow_pass(void)
     glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
     glClear(GL_DEPTH_BUFFER_BIT);
+    render.terrain_shadow_per_m = 0;
     render_shadow_scissor();
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 4.0f);
     glUseProgram(render.depth_program);
     glUniformMatrix4fv(render.depth_view_projection, 1, GL_FALSE, render.sun_view_projection.m);
+}
+
+void render_terrain_shadow(const float *heights, int samples, float size_m)
+{
+    if (heights) {
+        glActiveTexture(GL_TEXTURE3);
+        glBindTexture(GL_TEXTURE_2D, render.terrain_shadow_texture);
+        render_terrain_shadow_image(samples, heights);
+    }
+    /* Texel centres: sample i of samples - 1 cells at the i-th of
+     * `samples` texels, so the middle of the map is at 0.5. */
+    render.terrain_shadow_per_m = (float)(samples - 1) / (size_m * (float)samples);
 }
 
 /* The sky goes behind what is opaque, drawn once that is in the depth
@@ -440,11 +468,15 @@ void render_color_pass(void)
         glUniform1i(u->surface, 1);
         glUniform1i(u->shadow_map, 2);
         glUniform1f(u->shadow_texel, 1.0f / RENDER_SHADOW_MAP_SIZE);
+        glUniform1i(u->terrain_shadow, 3);
+        glUniform2f(u->terrain_shadow_scale, render.terrain_shadow_per_m, render.terrain_shadow_per_m > 0);
         glUniform3fv(u->grade, 1, &f->grade.x);
         glUniform3fv(u->sun_color, 1, &f->sun_color.x);
     }
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, render.shadow_texture);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, render.terrain_shadow_texture);
 }
 
 /* The scene, bloomed, into the picture's viewport of the framebuffer

@@ -79,6 +79,15 @@ void render_shadow_pass(void);
 void render_color_pass(void);
 void render_end(void);
 
+/* The terrain's own shadow (terrain_bake_shadow's heights: a square of
+ * samples x samples over size_m, centred on the world's origin), called
+ * in the shadow pass in place of drawing the terrain into the map: every
+ * lit surface of the frame is dark below those heights, as far as the
+ * terrain reaches, and the map keeps the other casters. A frame without
+ * the call has no terrain shadow. Null heights keep the last ones (they
+ * change only with the sun). */
+void render_terrain_shadow(const float *heights, int samples, float size_m);
+
 render_pass render_current_pass(void);
 const render_frame *render_current_frame(void);
 mat4 render_view_projection(void);

@@ -3,6 +3,7 @@
 #include "world/family.h"
 
 #include <math.h>
+#include <stdlib.h>
 #if MM_DEV
 #include "sys/sys.h"
 #endif
@@ -105,9 +106,37 @@ static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, co
     render_mesh_runs(mesh, firsts, counts, runs, placement, material);
 }
 
+/* The terrain's shadow, baked for the sun it was last drawn under (the
+ * film's sun never moves; the --object studio's circles). */
+static float *terrain_shadow_heights;
+static vec3 terrain_shadow_sun;
+
+/* The terrain casts its shadow through the bake, not the map: it covers
+ * nearly every texel of the map, which then cost a software rasteriser
+ * more than anything else in the frame, and the bake reaches the slopes
+ * beyond the map's 160 m. */
+static void terrain_cast_shadow(const scene_view *view)
+{
+    const terrain *ground = &stage_land_get()->ground;
+    vec3 sun = view->sun_direction;
+    bool baked = terrain_shadow_heights && sun.x == terrain_shadow_sun.x && sun.y == terrain_shadow_sun.y &&
+                 sun.z == terrain_shadow_sun.z;
+    if (!baked) {
+        if (!terrain_shadow_heights)
+            terrain_shadow_heights = malloc((size_t)ground->samples * ground->samples * sizeof(float));
+        terrain_bake_shadow(ground, sun, terrain_shadow_heights);
+        terrain_shadow_sun = sun;
+    }
+    render_terrain_shadow(baked ? 0 : terrain_shadow_heights, ground->samples, ground->desc.size_m);
+}
+
 static void terrain_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
     const film_gpu *gpu = frame->gpu;
+    if (render_current_pass() == RENDER_PASS_SHADOW) {
+        terrain_cast_shadow(view);
+        return;
+    }
     const render_material material = {
         .tint = {1, 1, 1, 1},
         .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],

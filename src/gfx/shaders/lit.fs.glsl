@@ -30,6 +30,10 @@ uniform vec3 u_detail_offset;
 uniform sampler3D u_surface;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;
+// The terrain's own shadow (render_terrain_shadow): the height under
+// which the terrain hides a point from the sun, over the world's x, z.
+uniform sampler2D u_terrain_shadow;
+uniform vec2 u_terrain_shadow_scale;    // texture units per metre; 1 = in force
 in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
@@ -53,6 +57,15 @@ float sun_visibility(vec3 p, float slope)
     lit += texture(u_shadow_map, vec3(p.xy + vec2(-0.5, 0.5) * t, d));
     lit += texture(u_shadow_map, vec3(p.xy + vec2(0.5, 0.5) * t, d));
     return lit * 0.25;
+}
+
+// Dark a metre and a half under the shadow's height: as soft as a sun's
+// penumbra a few hundred metres behind a ridge, and wide enough that the
+// terrain's mesh (a sample in two) never shades its own sunlit slopes.
+float terrain_visibility()
+{
+    float shadow_height = texture(u_terrain_shadow, v_world.xz * u_terrain_shadow_scale.x + 0.5).r;
+    return max(clamp((v_world.y - shadow_height) * 0.7 + 1.0, 0.0, 1.0), 1.0 - u_terrain_shadow_scale.y);
 }
 
 void main()
@@ -93,7 +106,7 @@ void main()
     albedo *= albedo;
 
     float facing = dot(normal, u_sun_direction);
-    float sun = max(facing, 0.0) * sun_visibility(v_shadow, 1.0 - abs(facing));
+    float sun = max(facing, 0.0) * sun_visibility(v_shadow, 1.0 - abs(facing)) * terrain_visibility();
     // Sky light from above, the sun's bounce off the snow from below.
     vec3 color = albedo * (u_sun_color * (sun + 0.06 - 0.06 * normal.y) + SKY * (0.55 + 0.45 * normal.y));
     vec3 glint = vec3(0.0);
