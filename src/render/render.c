@@ -392,6 +392,14 @@ void render_shadow_pass(void)
     glUniformMatrix4fv(render.depth_view_projection, 1, GL_FALSE, render.sun_view_projection.m);
 }
 
+/* The dev build leaves the terrain's shadow out where
+ * MM_NO_TERRAIN_SHADOW=1 is in the environment (the tests compare). */
+#if MM_DEV
+#define RENDER_NO_TERRAIN_SHADOW (sys_getenv("MM_NO_TERRAIN_SHADOW") != 0)
+#else
+#define RENDER_NO_TERRAIN_SHADOW false
+#endif
+
 void render_terrain_shadow(const float *heights, int samples, float size_m)
 {
     if (heights) {
@@ -401,7 +409,7 @@ void render_terrain_shadow(const float *heights, int samples, float size_m)
     }
     /* Texel centres: sample i of samples - 1 cells at the i-th of
      * `samples` texels, so the middle of the map is at 0.5. */
-    render.terrain_shadow_per_m = (float)(samples - 1) / (size_m * (float)samples);
+    render.terrain_shadow_per_m = RENDER_NO_TERRAIN_SHADOW ? 0 : (float)(samples - 1) / (size_m * (float)samples);
 }
 
 /* The sky goes behind what is opaque, drawn once that is in the depth

@@ -33,9 +33,13 @@
 #include "gfx/gfx.h"
 #include "render/text.h"
 
-/* Side of the square sun depth map, and the ground it covers. */
-#define RENDER_SHADOW_MAP_SIZE 2048
-#define RENDER_SHADOW_EXTENT_M 160.0f
+/* Side of the square sun depth map, and the ground it covers: 7.8 cm
+ * texels. Only the objects cast into it (the terrain's shadow is baked,
+ * render_terrain_shadow), and past 50 m or so their shadows are smaller
+ * than a pixel; clearing and filling the 2048-texel map of 160 m that the
+ * terrain needed cost llvmpipe 3-4 ms a frame more for the same picture. */
+#define RENDER_SHADOW_MAP_SIZE 1024
+#define RENDER_SHADOW_EXTENT_M 80.0f
 #define RENDER_MAX_POINTS 16384
 
 typedef enum render_pass {

@@ -58,7 +58,8 @@
 /* ------------------------------------------------------------ land */
 
 /* The terrain mesh's chunks (terrain.h), kept from the build so a pass
- * draws only those in its view: the camera's, or the sun's shadow map. */
+ * draws only those in the camera's view (the sun's sees the terrain
+ * through the bake, terrain_cast_shadow). */
 #define TERRAIN_MAX_CHUNKS 1024
 static terrain_chunk terrain_mesh_chunks[TERRAIN_MAX_CHUNKS];
 static int terrain_mesh_chunk_count;
@@ -114,7 +115,7 @@ static vec3 terrain_shadow_sun;
 /* The terrain casts its shadow through the bake, not the map: it covers
  * nearly every texel of the map, which then cost a software rasteriser
  * more than anything else in the frame, and the bake reaches the slopes
- * beyond the map's 160 m. */
+ * beyond the map's 80 m. */
 static void terrain_cast_shadow(const scene_view *view)
 {
     const terrain *ground = &stage_land_get()->ground;
