@@ -333,48 +333,6 @@ void render_begin(const render_frame *frame)
     render_scene_target(v->width, v->height);
 }
 
-/* Only the texels of the shadow map a visible point can read are drawn
- * (the map is cleared whole, so the rest reads as lit, as it is never
- * read). A point reads the map only inside the sun's box, and every point
- * of the box lies within `reach` of the eye; the points in view that close
- * lie in the pyramid from the eye to the view's corners at that depth. The
- * scissor is the pyramid's box in the map, widened by the filter's reach. */
-#define RENDER_SHADOW_SCISSOR_MARGIN_TEXELS 4
-static void render_shadow_scissor(void)
-{
-    const render_frame *f = &render.frame;
-    float half = RENDER_SHADOW_EXTENT_M * 0.5f, depth_half = RENDER_SHADOW_DEPTH_M * 0.5f;
-    /* The box's centre is 0.35 extents ahead of the eye, give or take the
-     * texel snapping; one metre covers that. */
-    float reach = RENDER_SHADOW_EXTENT_M * 0.35f + sqrtf(2 * half * half + depth_half * depth_half) + 1.0f;
-    vec3 forward = vec3_normalize(vec3_sub(f->target, f->eye));
-    vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
-    vec3 up = vec3_cross(right, forward);
-    float tan_y = tanf(f->fov_y * 0.5f);
-    float aspect = (float)f->viewport.width / (float)(f->viewport.height > 0 ? f->viewport.height : 1);
-    float lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
-    for (int corner = 0; corner < 5; corner++) {
-        vec3 p = f->eye;
-        if (corner < 4) {
-            vec3 side = vec3_scale(right, (corner & 1 ? 1.0f : -1.0f) * tan_y * aspect);
-            vec3 rise = vec3_scale(up, (corner & 2 ? 1.0f : -1.0f) * tan_y);
-            p = vec3_add(p, vec3_scale(vec3_add(forward, vec3_add(side, rise)), reach));
-        }
-        vec3 clip = mat4_transform_point(&render.sun_view_projection, p);
-        lo_x = fminf(lo_x, clip.x);
-        hi_x = fmaxf(hi_x, clip.x);
-        lo_y = fminf(lo_y, clip.y);
-        hi_y = fmaxf(hi_y, clip.y);
-    }
-    float to_texels = 0.5f * RENDER_SHADOW_MAP_SIZE, margin = RENDER_SHADOW_SCISSOR_MARGIN_TEXELS;
-    float x0 = fmaxf(floorf((lo_x + 1) * to_texels - margin), 0);
-    float y0 = fmaxf(floorf((lo_y + 1) * to_texels - margin), 0);
-    float x1 = fminf(ceilf((hi_x + 1) * to_texels + margin), RENDER_SHADOW_MAP_SIZE);
-    float y1 = fminf(ceilf((hi_y + 1) * to_texels + margin), RENDER_SHADOW_MAP_SIZE);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor((GLint)x0, (GLint)y0, x1 > x0 ? (GLsizei)(x1 - x0) : 0, y1 > y0 ? (GLsizei)(y1 - y0) : 0);
-}
-
 void render_shadow_pass(void)
 {
     render.pass = RENDER_PASS_SHADOW;
@@ -384,7 +342,6 @@ void render_shadow_pass(void)
     glDepthMask(GL_TRUE);
     glClear(GL_DEPTH_BUFFER_BIT);
     render.terrain_shadow_per_m = 0;
-    render_shadow_scissor();
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 4.0f);
@@ -477,7 +434,7 @@ void render_color_pass(void)
         glUniform1i(u->shadow_map, 2);
         glUniform1f(u->shadow_texel, 1.0f / RENDER_SHADOW_MAP_SIZE);
         glUniform1i(u->terrain_shadow, 3);
-        glUniform2f(u->terrain_shadow_scale, render.terrain_shadow_per_m, render.terrain_shadow_per_m > 0);
+        glUniform2f(u->terrain_shadow_scale, render.terrain_shadow_per_m, render.terrain_shadow_per_m > 0 ? 0 : 1e4f);
         glUniform3fv(u->grade, 1, &f->grade.x);
         glUniform3fv(u->sun_color, 1, &f->sun_color.x);
     }

@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #if MM_DEV
 #include "sys/sys.h"
 #endif
@@ -107,8 +108,9 @@ static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, co
     render_mesh_runs(mesh, firsts, counts, runs, placement, material);
 }
 
-/* The terrain's shadow, baked for the sun it was last drawn under (the
- * film's sun never moves; the --object studio's circles). */
+/* The terrain's shadow, baked for the sun it was first drawn under: the
+ * film's never moves (the dev build's --object studio circles its own,
+ * so there it is baked again when the sun has moved). */
 static float *terrain_shadow_heights;
 static vec3 terrain_shadow_sun;
 
@@ -120,8 +122,7 @@ static void terrain_cast_shadow(const scene_view *view)
 {
     const terrain *ground = &stage_land_get()->ground;
     vec3 sun = view->sun_direction;
-    bool baked = terrain_shadow_heights && sun.x == terrain_shadow_sun.x && sun.y == terrain_shadow_sun.y &&
-                 sun.z == terrain_shadow_sun.z;
+    bool baked = terrain_shadow_heights && !(MM_DEV && memcmp(&sun, &terrain_shadow_sun, sizeof sun));
     if (!baked) {
         if (!terrain_shadow_heights)
             terrain_shadow_heights = malloc((size_t)ground->samples * ground->samples * sizeof(float));

@@ -33,7 +33,7 @@ uniform float u_shadow_texel;
 // The terrain's own shadow (render_terrain_shadow): the height under
 // which the terrain hides a point from the sun, over the world's x, z.
 uniform sampler2D u_terrain_shadow;
-uniform vec2 u_terrain_shadow_scale;    // texture units per metre; 1 = in force
+uniform vec2 u_terrain_shadow_scale;    // texture units per metre; metres added to heights, 1e4 = none
 in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
@@ -65,7 +65,7 @@ float sun_visibility(vec3 p, float slope)
 float terrain_visibility()
 {
     float shadow_height = texture(u_terrain_shadow, v_world.xz * u_terrain_shadow_scale.x + 0.5).r;
-    return max(clamp((v_world.y - shadow_height) * 0.7 + 1.0, 0.0, 1.0), 1.0 - u_terrain_shadow_scale.y);
+    return clamp((v_world.y + u_terrain_shadow_scale.y - shadow_height) * 0.7 + 1.0, 0.0, 1.0);
 }
 
 void main()
