@@ -424,16 +424,6 @@ void terrain_chunks(const terrain *t, int stride, terrain_chunk *chunks)
    lowers the crest of a long shadow by metres. */
 #define TERRAIN_SHADOW_HOP_ROWS 8
 
-/* A row of values `step` apart at a fraction along it, clamped to its
-   ends: on a row line the bilinear height is linear. */
-static float terrain_row_at(const float *row, ptrdiff_t step, float along, int last)
-{
-    along = along < 0 ? 0 : along > (float)last ? (float)last : along;
-    int a = (int)along < last ? (int)along : last - 1;
-    const float *p = row + a * step;
-    return p[0] + (p[step] - p[0]) * (along - (float)a);
-}
-
 void terrain_bake_shadow(const terrain *t, vec3 sun, float *shadow_heights)
 {
     int last = t->desc.cells;
@@ -441,23 +431,29 @@ void terrain_bake_shadow(const terrain *t, vec3 sun, float *shadow_heights)
        sunwards then moves the ray at most one sample along its row. */
     bool rows_along_x = fabsf(sun.z) >= fabsf(sun.x);
     float across = rows_along_x ? sun.x : sun.z, down = rows_along_x ? sun.z : sun.x;
-    ptrdiff_t row_step = rows_along_x ? t->samples : 1, sample_step = rows_along_x ? 1 : t->samples;
+    ptrdiff_t row_step = rows_along_x ? t->samples : 1, step = rows_along_x ? 1 : t->samples;
     ptrdiff_t sunward = down > 0 ? row_step : -row_step;
     float shift = across / fabsf(down);                 /* samples along the row per row sunwards */
     float drop = sun.y / fabsf(down) * t->cell_m;       /* how far the ray sinks over that row */
     for (int k = 0; k <= last; k++) {
         /* The sunward row first: nothing beyond it casts a shadow. */
         ptrdiff_t row = (down > 0 ? last - k : k) * row_step;
+        float *out = shadow_heights + row;
+        for (int s = 0; s <= last; s++)
+            out[s * step] = t->height[row + s * step];
         int hops = k < TERRAIN_SHADOW_HOP_ROWS ? k : TERRAIN_SHADOW_HOP_ROWS;
-        for (int s = 0; s <= last; s++) {
-            ptrdiff_t here = row + s * sample_step;
-            float height = t->height[here];
-            for (int m = 1; m <= hops; m++) {
-                const float *from = (m < hops ? t->height : shadow_heights) + row + m * sunward;
-                float over = terrain_row_at(from, sample_step, (float)s + shift * (float)m, last) - drop * (float)m;
-                height = over > height ? over : height;
+        for (int m = 1; m <= hops; m++) {
+            /* Every ray of the row crosses row m at the same fraction
+               between two samples (clamped to the row's ends); on a row
+               line the bilinear height is linear. */
+            const float *from = (m < hops ? t->height : shadow_heights) + row + m * sunward;
+            float along = shift * (float)m, whole = floorf(along), f = along - whole, sink = drop * (float)m;
+            for (int s = 0; s <= last; s++) {
+                int a = s + (int)whole;
+                const float *p = from + (a < 0 ? 0 : a < last ? a : last) * step;
+                float over = (a < 0 || a >= last ? p[0] : p[0] + (p[step] - p[0]) * f) - sink;
+                out[s * step] = over > out[s * step] ? over : out[s * step];
             }
-            shadow_heights[here] = height;
         }
     }
 }

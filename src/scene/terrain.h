@@ -159,10 +159,11 @@ void terrain_ground_path(const terrain *t, const vec3 *path, int count, float ab
    is hidden from the sun by the terrain (the sample's own height where it
    is lit, more where a ridge between it and the sun is higher). Writes
    samples^2 floats in the maps' layout. One sweep from the sun's side of
-   the map, a row (or column) at a time: each sample takes the larger of
-   its height and the value one row sunwards, interpolated between the two
-   samples the ray passes, less the sun's drop over that step. About 1 ms at
-   512 cells; the same result every run. */
+   the map, a row (or column) at a time: each sample takes the largest of
+   its height, the ground of the next rows sunwards and the shadow of the
+   eighth, each interpolated between the two samples the ray passes and
+   less the sun's drop that far. About 3 ms at 512 cells; the same result
+   every run. */
 void terrain_bake_shadow(const terrain *t, vec3 sun, float *shadow_heights);
 
 /* A grid mesh of every stride-th sample (stride >= 1; 0 means 1); see the
