@@ -23,7 +23,7 @@
 
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
-        detail, detail_per_m, detail_amount, detail_offset, surface, shadow_map, shadow_texel, grade, sun_color,
+        detail, detail_per_m, detail_amount, detail_offset, surface, shadow_map, grade, sun_color,
         terrain_shadow, terrain_shadow_scale;
 } render_lit_uniforms;
 
@@ -93,7 +93,7 @@ static struct {
 #define RENDER_LIT_NAMES                                                                                          \
     "u_view_projection\0u_model\0u_shadow_matrix\0u_sun_direction\0u_camera\0u_horizon\0u_tint\0"              \
     "u_fog_density\0u_unlit\0u_detail\0u_detail_per_m\0u_detail_amount\0u_detail_offset\0u_surface\0"          \
-    "u_shadow_map\0u_shadow_texel\0u_grade\0u_sun_color\0u_terrain_shadow\0u_terrain_shadow_scale"
+    "u_shadow_map\0u_grade\0u_sun_color\0u_terrain_shadow\0u_terrain_shadow_scale"
 #define RENDER_SKY_NAMES "u_ray_forward\0u_ray_right\0u_ray_up\0u_sun_direction\0u_zenith\0u_horizon\0u_grade\0u_sun_color"
 #define RENDER_POINTS_NAMES \
     "u_view_projection\0u_camera\0u_horizon\0u_fog_density\0u_color\0u_pixels_per_metre_at_1m"
@@ -432,7 +432,6 @@ void render_color_pass(void)
         glUniform1i(u->detail, 0);
         glUniform1i(u->surface, 1);
         glUniform1i(u->shadow_map, 2);
-        glUniform1f(u->shadow_texel, 1.0f / RENDER_SHADOW_MAP_SIZE);
         glUniform1i(u->terrain_shadow, 3);
         glUniform2f(u->terrain_shadow_scale, render.terrain_shadow_per_m, render.terrain_shadow_per_m > 0 ? 0 : 1e4f);
         glUniform3fv(u->grade, 1, &f->grade.x);
