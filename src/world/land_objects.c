@@ -117,7 +117,9 @@ static vec3 terrain_shadow_sun;
 /* The terrain casts its shadow through the bake, not the map: it covers
  * nearly every texel of the map, which then cost a software rasteriser
  * more than anything else in the frame, and the bake reaches the slopes
- * beyond the map's 80 m. */
+ * beyond the map's 80 m. Called only when the terrain's box meets the
+ * sun's, which reaches about 100 m above and below the point the camera
+ * looks at: always in the film, whose camera stays under 80 m. */
 static void terrain_cast_shadow(const scene_view *view)
 {
     const terrain *ground = &stage_land_get()->ground;
@@ -126,6 +128,9 @@ static void terrain_cast_shadow(const scene_view *view)
     if (!baked) {
         if (!terrain_shadow_heights)
             terrain_shadow_heights = malloc((size_t)ground->samples * ground->samples * sizeof(float));
+        /* Out of memory: the frame goes without the terrain's shadow. */
+        if (!terrain_shadow_heights)
+            return;
         terrain_bake_shadow(ground, sun, terrain_shadow_heights);
         terrain_shadow_sun = sun;
     }
