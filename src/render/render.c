@@ -30,7 +30,8 @@
 
 typedef struct render_lit_uniforms {
     GLint view_projection, model, shadow_matrix, sun_direction, camera, horizon, tint, fog_density, unlit,
-        detail, detail_per_m, detail_amount, detail_offset, surface, shadow_map, shadow_texel, grade, sun_color;
+        detail, detail_per_m, detail_amount, detail_offset, surface, shadow_map, grade, sun_color,
+        terrain_shadow, terrain_shadow_scale;
 } render_lit_uniforms;
 
 /* The lit shader's three programs (lit.fs.glsl): a software rasteriser
@@ -81,6 +82,8 @@ static struct {
     GLint depth_view_projection, depth_model;
     text_renderer text;
     GLuint shadow_framebuffer, shadow_texture;
+    GLuint terrain_shadow_texture;
+    float terrain_shadow_per_m;         /* its texture units per metre; 0: none this frame */
     GLuint scene_framebuffer, scene_color, scene_depth;
     int scene_width, scene_height;
     GLuint empty_vertex_array, points_vertex_array, points_buffer;
@@ -98,7 +101,7 @@ static struct {
 #define RENDER_LIT_NAMES                                                                                          \
     "u_view_projection\0u_model\0u_shadow_matrix\0u_sun_direction\0u_camera\0u_horizon\0u_tint\0"              \
     "u_fog_density\0u_unlit\0u_detail\0u_detail_per_m\0u_detail_amount\0u_detail_offset\0u_surface\0"          \
-    "u_shadow_map\0u_shadow_texel\0u_grade\0u_sun_color"
+    "u_shadow_map\0u_grade\0u_sun_color\0u_terrain_shadow\0u_terrain_shadow_scale"
 #define RENDER_SKY_NAMES "u_ray_forward\0u_ray_right\0u_ray_up\0u_sun_direction\0u_zenith\0u_horizon\0u_grade\0u_sun_color"
 #define RENDER_POINTS_NAMES \
     "u_view_projection\0u_camera\0u_horizon\0u_fog_density\0u_color\0u_pixels_per_metre_at_1m"
@@ -166,6 +169,13 @@ static GLuint render_framebuffer(GLenum attachment, GLuint texture)
     return framebuffer;
 }
 
+/* The terrain's shadow heights into the bound texture: half floats are
+ * filtered everywhere (GL 3.3, ES 3.0), to a quarter of a metre at 500 m. */
+static void render_terrain_shadow_image(int samples, const float *heights)
+{
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R16F, samples, samples, 0, GL_RED, GL_FLOAT, heights);
+}
+
 bool render_init(void)
 {
     memset(&render, 0, sizeof render);
@@ -196,6 +206,10 @@ bool render_init(void)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     render.shadow_framebuffer = render_framebuffer(GL_DEPTH_ATTACHMENT, render.shadow_texture);
+    /* Complete (one texel) until the terrain's shadow comes. */
+    static const float no_height = 0;
+    render.terrain_shadow_texture = render_target_texture(GL_LINEAR);
+    render_terrain_shadow_image(1, &no_height);
     const GLenum none = GL_NONE;
     glDrawBuffers(1, &none);
     glReadBuffer(GL_NONE);
@@ -245,6 +259,7 @@ void render_free(void)
     glDeleteVertexArrays(1, &render.glyph_vertex_array);
     glDeleteFramebuffers(1, &render.shadow_framebuffer);
     glDeleteTextures(1, &render.shadow_texture);
+    glDeleteTextures(1, &render.terrain_shadow_texture);
     glDeleteProgram(render.post_program);
     glDeleteFramebuffers(1, &render.scene_framebuffer);
     glDeleteTextures(1, &render.scene_color);
@@ -356,48 +371,6 @@ void render_begin(const render_frame *frame)
         render_scene_target(v->width, v->height);
 }
 
-/* Only the texels of the shadow map a visible point can read are drawn
- * (the map is cleared whole, so the rest reads as lit, as it is never
- * read). A point reads the map only inside the sun's box, and every point
- * of the box lies within `reach` of the eye; the points in view that close
- * lie in the pyramid from the eye to the view's corners at that depth. The
- * scissor is the pyramid's box in the map, widened by the filter's reach. */
-#define RENDER_SHADOW_SCISSOR_MARGIN_TEXELS 4
-static void render_shadow_scissor(void)
-{
-    const render_frame *f = &render.frame;
-    float half = RENDER_SHADOW_EXTENT_M * 0.5f, depth_half = RENDER_SHADOW_DEPTH_M * 0.5f;
-    /* The box's centre is 0.35 extents ahead of the eye, give or take the
-     * texel snapping; one metre covers that. */
-    float reach = RENDER_SHADOW_EXTENT_M * 0.35f + sqrtf(2 * half * half + depth_half * depth_half) + 1.0f;
-    vec3 forward = vec3_normalize(vec3_sub(f->target, f->eye));
-    vec3 right = vec3_normalize(vec3_cross(forward, vec3_make(0, 1, 0)));
-    vec3 up = vec3_cross(right, forward);
-    float tan_y = tanf(f->fov_y * 0.5f);
-    float aspect = (float)f->viewport.width / (float)(f->viewport.height > 0 ? f->viewport.height : 1);
-    float lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
-    for (int corner = 0; corner < 5; corner++) {
-        vec3 p = f->eye;
-        if (corner < 4) {
-            vec3 side = vec3_scale(right, (corner & 1 ? 1.0f : -1.0f) * tan_y * aspect);
-            vec3 rise = vec3_scale(up, (corner & 2 ? 1.0f : -1.0f) * tan_y);
-            p = vec3_add(p, vec3_scale(vec3_add(forward, vec3_add(side, rise)), reach));
-        }
-        vec3 clip = mat4_transform_point(&render.sun_view_projection, p);
-        lo_x = fminf(lo_x, clip.x);
-        hi_x = fmaxf(hi_x, clip.x);
-        lo_y = fminf(lo_y, clip.y);
-        hi_y = fmaxf(hi_y, clip.y);
-    }
-    float to_texels = 0.5f * RENDER_SHADOW_MAP_SIZE, margin = RENDER_SHADOW_SCISSOR_MARGIN_TEXELS;
-    float x0 = fmaxf(floorf((lo_x + 1) * to_texels - margin), 0);
-    float y0 = fmaxf(floorf((lo_y + 1) * to_texels - margin), 0);
-    float x1 = fminf(ceilf((hi_x + 1) * to_texels + margin), RENDER_SHADOW_MAP_SIZE);
-    float y1 = fminf(ceilf((hi_y + 1) * to_texels + margin), RENDER_SHADOW_MAP_SIZE);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor((GLint)x0, (GLint)y0, x1 > x0 ? (GLsizei)(x1 - x0) : 0, y1 > y0 ? (GLsizei)(y1 - y0) : 0);
-}
-
 void render_shadow_pass(void)
 {
     render.pass = RENDER_PASS_SHADOW;
@@ -406,12 +379,32 @@ void render_shadow_pass(void)
     glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
     glClear(GL_DEPTH_BUFFER_BIT);
-    render_shadow_scissor();
+    render.terrain_shadow_per_m = 0;
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 4.0f);
     glUseProgram(render.depth_program);
     glUniformMatrix4fv(render.depth_view_projection, 1, GL_FALSE, render.sun_view_projection.m);
+}
+
+/* The dev build leaves the terrain's shadow out where
+ * MM_NO_TERRAIN_SHADOW=1 is in the environment (the tests compare). */
+#if MM_DEV
+#define RENDER_NO_TERRAIN_SHADOW (sys_getenv("MM_NO_TERRAIN_SHADOW") != 0)
+#else
+#define RENDER_NO_TERRAIN_SHADOW false
+#endif
+
+void render_terrain_shadow(const float *heights, int samples, float size_m)
+{
+    if (heights) {
+        glActiveTexture(GL_TEXTURE3);
+        glBindTexture(GL_TEXTURE_2D, render.terrain_shadow_texture);
+        render_terrain_shadow_image(samples, heights);
+    }
+    /* Texel centres: sample i of samples - 1 cells at the i-th of
+     * `samples` texels, so the middle of the map is at 0.5. */
+    render.terrain_shadow_per_m = RENDER_NO_TERRAIN_SHADOW ? 0 : (float)(samples - 1) / (size_m * (float)samples);
 }
 
 /* The sky goes behind what is opaque, drawn once that is in the depth
@@ -487,12 +480,15 @@ void render_color_pass(void)
         glUniform1i(u->detail, 0);
         glUniform1i(u->surface, 1);
         glUniform1i(u->shadow_map, 2);
-        glUniform1f(u->shadow_texel, 1.0f / RENDER_SHADOW_MAP_SIZE);
+        glUniform1i(u->terrain_shadow, 3);
+        glUniform2f(u->terrain_shadow_scale, render.terrain_shadow_per_m, render.terrain_shadow_per_m > 0 ? 0 : 1e4f);
         glUniform3fv(u->grade, 1, &f->grade.x);
         glUniform3fv(u->sun_color, 1, &f->sun_color.x);
     }
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, render.shadow_texture);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, render.terrain_shadow_texture);
 }
 
 /* The scene, bloomed, into the picture's viewport of the framebuffer

@@ -34,9 +34,13 @@
 #include "gfx/gfx.h"
 #include "render/text.h"
 
-/* Side of the square sun depth map, and the ground it covers. */
-#define RENDER_SHADOW_MAP_SIZE 2048
-#define RENDER_SHADOW_EXTENT_M 160.0f
+/* Side of the square sun depth map, and the ground it covers: 7.8 cm
+ * texels. Only the objects cast into it (the terrain's shadow is baked,
+ * render_terrain_shadow), and past 50 m or so their shadows are smaller
+ * than a pixel; clearing and filling the 2048-texel map of 160 m that the
+ * terrain needed cost llvmpipe 3-4 ms a frame more for the same picture. */
+#define RENDER_SHADOW_MAP_SIZE 1024
+#define RENDER_SHADOW_EXTENT_M 80.0f
 #define RENDER_MAX_POINTS 16384
 
 typedef enum render_pass {
@@ -79,6 +83,15 @@ void render_begin(const render_frame *frame);
 void render_shadow_pass(void);
 void render_color_pass(void);
 void render_end(void);
+
+/* The terrain's own shadow (terrain_bake_shadow's heights: a square of
+ * samples x samples over size_m, centred on the world's origin), called
+ * in the shadow pass in place of drawing the terrain into the map: every
+ * lit surface of the frame is dark below those heights, as far as the
+ * terrain reaches, and the map keeps the other casters. A frame without
+ * the call has no terrain shadow. Null heights keep the last ones (they
+ * change only with the sun). */
+void render_terrain_shadow(const float *heights, int samples, float size_m);
 
 render_pass render_current_pass(void);
 const render_frame *render_current_frame(void);

@@ -3,6 +3,8 @@
 #include "world/family.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 #if MM_DEV
 #include "sys/sys.h"
 #endif
@@ -57,7 +59,8 @@
 /* ------------------------------------------------------------ land */
 
 /* The terrain mesh's chunks (terrain.h), kept from the build so a pass
- * draws only those in its view: the camera's, or the sun's shadow map. */
+ * draws only those in the camera's view (the sun's sees the terrain
+ * through the bake, terrain_cast_shadow). */
 #define TERRAIN_MAX_CHUNKS 1024
 static terrain_chunk terrain_mesh_chunks[TERRAIN_MAX_CHUNKS];
 static int terrain_mesh_chunk_count;
@@ -105,9 +108,42 @@ static void terrain_draw_visible(const gfx_mesh *mesh, const mat4 *placement, co
     render_mesh_runs(mesh, firsts, counts, runs, placement, material);
 }
 
+/* The terrain's shadow, baked for the sun it was first drawn under: the
+ * film's never moves (the dev build's --object studio circles its own,
+ * so there it is baked again when the sun has moved). */
+static float *terrain_shadow_heights;
+static vec3 terrain_shadow_sun;
+
+/* The terrain casts its shadow through the bake, not the map: it covers
+ * nearly every texel of the map, which then cost a software rasteriser
+ * more than anything else in the frame, and the bake reaches the slopes
+ * beyond the map's 80 m. Called only when the terrain's box meets the
+ * sun's, which reaches about 100 m above and below the point the camera
+ * looks at: always in the film, whose camera stays under 80 m. */
+static void terrain_cast_shadow(const scene_view *view)
+{
+    const terrain *ground = &stage_land_get()->ground;
+    vec3 sun = view->sun_direction;
+    bool baked = terrain_shadow_heights && !(MM_DEV && memcmp(&sun, &terrain_shadow_sun, sizeof sun));
+    if (!baked) {
+        if (!terrain_shadow_heights)
+            terrain_shadow_heights = malloc((size_t)ground->samples * ground->samples * sizeof(float));
+        /* Out of memory: the frame goes without the terrain's shadow. */
+        if (!terrain_shadow_heights)
+            return;
+        terrain_bake_shadow(ground, sun, terrain_shadow_heights);
+        terrain_shadow_sun = sun;
+    }
+    render_terrain_shadow(baked ? 0 : terrain_shadow_heights, ground->samples, ground->desc.size_m);
+}
+
 static void terrain_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
     const film_gpu *gpu = frame->gpu;
+    if (render_current_pass() == RENDER_PASS_SHADOW) {
+        terrain_cast_shadow(view);
+        return;
+    }
     const render_material material = {
         .tint = {1, 1, 1, 1},
         .detail_texture = gpu->textures[FILM_TEXTURE_ROCK],

@@ -29,7 +29,10 @@ uniform vec3 u_detail_offset;
 // (gfx_texture_3d) serves every texture of the film.
 uniform sampler3D u_surface;
 uniform sampler2DShadow u_shadow_map;
-uniform float u_shadow_texel;
+// The terrain's own shadow (render_terrain_shadow): the height under
+// which the terrain hides a point from the sun, over the world's x, z.
+uniform sampler2D u_terrain_shadow;
+uniform vec2 u_terrain_shadow_scale;    // texture units per metre; metres added to heights, 1e4 = none
 in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
@@ -45,14 +48,20 @@ float sun_visibility(vec3 p, float slope)
 {
     if (p.x <= 0.0 || p.y <= 0.0 || p.x >= 1.0 || p.y >= 1.0 || p.z >= 1.0)
         return 1.0;
-    // Slope-scaled bias against acne, 4-tap percentage-closer filter.
-    float bias = 0.0006 + 0.0025 * slope;
-    float d = p.z - bias, t = u_shadow_texel;
-    float lit = texture(u_shadow_map, vec3(p.xy + vec2(-0.5, -0.5) * t, d));
-    lit += texture(u_shadow_map, vec3(p.xy + vec2(0.5, -0.5) * t, d));
-    lit += texture(u_shadow_map, vec3(p.xy + vec2(-0.5, 0.5) * t, d));
-    lit += texture(u_shadow_map, vec3(p.xy + vec2(0.5, 0.5) * t, d));
-    return lit * 0.25;
+    // Slope-scaled bias against acne. One tap: the comparison's linear
+    // filter blends the four nearest texels, and with the terrain's shadow
+    // baked only the objects' shadows come from here; four taps cost
+    // llvmpipe 8 % of a frame and changed their edges by less than 41 dB.
+    return texture(u_shadow_map, vec3(p.xy, p.z - 0.0006 - 0.0025 * slope));
+}
+
+// Dark a metre and a half under the shadow's height: as soft as a sun's
+// penumbra a few hundred metres behind a ridge, and wide enough that the
+// terrain's mesh (a sample in two) never shades its own sunlit slopes.
+float terrain_visibility()
+{
+    float shadow_height = texture(u_terrain_shadow, v_world.xz * u_terrain_shadow_scale.x + 0.5).r;
+    return clamp((v_world.y + u_terrain_shadow_scale.y - shadow_height) * 0.7 + 1.0, 0.0, 1.0);
 }
 
 void main()
@@ -93,7 +102,7 @@ void main()
     albedo *= albedo;
 
     float facing = dot(normal, u_sun_direction);
-    float sun = max(facing, 0.0) * sun_visibility(v_shadow, 1.0 - abs(facing));
+    float sun = max(facing, 0.0) * sun_visibility(v_shadow, 1.0 - abs(facing)) * terrain_visibility();
     // Sky light from above, the sun's bounce off the snow from below.
     vec3 color = albedo * (u_sun_color * (sun + 0.06 - 0.06 * normal.y) + SKY * (0.55 + 0.45 * normal.y));
     vec3 glint = vec3(0.0);
