@@ -57,8 +57,12 @@ static sys_process *spawn_ffmpeg(const capture_desc *desc, const char *audio_pat
     snprintf(audio_rate, sizeof audio_rate, "%d", SOUNDTRACK_SAMPLE_RATE);
     size_t n = strlen(desc->path);
     int lossless = n > 4 && strcmp(desc->path + n - 4, ".mkv") == 0;
-    /* The .part name hides the format from ffmpeg, so name it. */
-    char *const lossy[] = {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p",
+    /* The .part name hides the format from ffmpeg, so name it. x264's
+     * superfast preset: on a machine without a GPU the encoder shares the
+     * cores with the software renderer, and veryfast took 1.4 times its CPU
+     * (1280x720 over 30-90 s: 0.46 -> 0.51 film seconds a second; CRF 18
+     * keeps the picture). */
+    char *const lossy[] = {"-c:v", "libx264", "-preset", "superfast", "-crf", "18", "-pix_fmt", "yuv420p",
                            "-c:a", "aac", "-b:a", "192k", "-movflags", "+faststart", "-f", "mp4", 0};
     char *const exact[] = {"-c:v", "ffv1", "-pix_fmt", "bgr0", "-c:a", "flac", "-f", "matroska", 0};
     /* rgb0: the fourth byte of a pixel is padding (see gfx_readback_collect). */
