@@ -21,13 +21,14 @@
 /* A pixel is in the terrain's shadow when its luma falls this much. */
 #define SHADOWED_LEVELS 12
 /* The share of each picture that must fall into the shadow (the shots
- * show 3-7 %), and the share that may get brighter (rounding where a
+ * show 3-38 %), and the share that may get brighter (rounding where a
  * shadow's soft edge crosses a blended snowflake). */
 #define MIN_SHADOWED_SHARE 0.01
 #define MAX_BRIGHTER_SHARE 0.001
-/* The prologue's plane over the mountains, the flight's canopy over the
- * valley, the memory beat looking across the plain at the ridges. */
-static const double shot_seconds[] = {3.0, 22.8, 105.0};
+/* The flight's canopy where a ridge's shadow crosses the valley (a third
+ * of the picture), and further on over the valley (a tenth), and the
+ * memory beat looking across the plain at the ridges. */
+static const double shot_seconds[] = {18.0, 22.8, 105.0};
 #define SHOTS (int)(sizeof shot_seconds / sizeof shot_seconds[0])
 
 static still_session session;
