@@ -75,13 +75,14 @@ static pixel_counts render_object(const char *name, double seconds)
 
 /* Every object the film has, each with the time it is shown at: the
  * engine fails at bar 2 (by 8 s the smoke has a trail); the narrator jumps
- * at bar 4.5 (10.8 s). */
+ * at bar 4.5 (10.8 s); the signpost stands in the wilderness beat (31.2 to
+ * 45.6 s), the memory marker shows in the memory beat (98.4 to 112.8 s). */
 static const struct {
     const char *name;
     double seconds;
 } film_objects[] = {
     {"terrain", 5}, {"grass", 5}, {"bushes", 5}, {"stone", 5}, {"plane", 5}, {"propeller", 5},
-    {"smoke", 8}, {"narrator", 7}, {"missing-mesh-cube", 5}, {"memory-marker", 5}, {"flag-pole", 5},
+    {"smoke", 8}, {"narrator", 7}, {"missing-mesh-cube", 5}, {"memory-marker", 105}, {"signpost", 38}, {"flag-pole", 5},
     {"flag", 5}, {"binary-rain", 5}, {"digit-two", 5}, {"ice", 5}, {"snow", 5},
 };
 #define FILM_OBJECT_COUNT (int)(sizeof film_objects / sizeof film_objects[0])
@@ -153,6 +154,10 @@ static void check(const char *name, pixel_counts c)
         check_framed(name, c, 0.04);
         assert_true(SHARE(dark) > 0.04);       /* a square of black nothing */
         assert_true(SHARE(green) > 0.001);     /* fenced by garbage bytes */
+    } else if (!strcmp(name, "signpost")) {
+        check_framed(name, c, 0.02);
+        assert_true(SHARE(brown) > 0.01);      /* a wooden post and board */
+        assert_true(SHARE(white) > 0.001);     /* painted CHALET -> */
     } else if (!strcmp(name, "smoke")) {
         check_framed(name, c, 0.0015);
         assert_true(SHARE(dark) > 0.001);      /* a trail of sooty puffs */
@@ -202,10 +207,30 @@ static void every_object_shows_its_own_colours(void **state)
     assert_int_equal(count, FILM_OBJECT_COUNT);
 }
 
+/* The memory marker (its black square and garbage bytes) is the memory
+ * beat's find and the signpost the wilderness beat's goal: seen in the
+ * journey's frames (63 s) or the prologue's (5 s) either would be a stray
+ * object that muddles which beat a frame is. */
+static void beat_signs_show_only_in_their_beat(void **state)
+{
+    static const double elsewhere[] = {5, 63};
+    for (int k = 0; k < 2; k++) {
+        /* The marker's own colours (black, phosphor green), the signpost's
+         * (wood brown), none of which the studio has. */
+        pixel_counts c = render_object("memory-marker", elsewhere[k]);
+        print_message("# memory-marker at %g s: dark %.4f green %.4f\n", elsewhere[k], SHARE(dark), SHARE(green));
+        assert_true(SHARE(dark) + SHARE(green) < 0.0005);
+        c = render_object("signpost", elsewhere[k]);
+        print_message("# signpost at %g s: brown %.4f\n", elsewhere[k], SHARE(brown));
+        assert_true(SHARE(brown) < 0.0005);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(every_object_shows_its_own_colours),
+        cmocka_unit_test(beat_signs_show_only_in_their_beat),
     };
     int failed = cmocka_run_group_tests(tests, 0, 0);
     rmdir(test_scratch_dir());

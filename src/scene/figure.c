@@ -66,6 +66,12 @@ static figure_box_frame figure_upright(vec3 centre, vec3 half)
     return (figure_box_frame){centre, {vec3_make(1, 0, 0), vec3_make(0, 1, 0), vec3_make(0, 0, 1)}, half};
 }
 
+void figure_block(geometry *g, vec3 centre, vec3 half, const float color[4])
+{
+    figure_box_frame box = figure_upright(centre, half);
+    figure_box(g, &box, color);
+}
+
 /* A box from a to b (its length axis), half_width across. */
 static figure_box_frame figure_segment(vec3 a, vec3 b, float half_width)
 {

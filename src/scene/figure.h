@@ -71,5 +71,8 @@ typedef struct figure_skeleton {
 
 figure_skeleton figure_skeleton_of(const figure_pose *pose);
 void figure_build_geometry(const figure_pose *pose, geometry *g);
+/* One upright box of the kind the figure is built of (centre, half
+ * extents, one colour): for the props the narrator meets, built alike. */
+void figure_block(geometry *g, vec3 centre, vec3 half, const float color[4]);
 
 #endif

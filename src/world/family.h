@@ -43,7 +43,7 @@ typedef struct world_object_desc {
 
 extern const world_object_desc world_terrain_object, world_ice_object, world_grass_object, world_bushes_object,
     world_stone_object, world_plane_object, world_propeller_object, world_smoke_object, world_narrator_object,
-    world_cube_object, world_memory_marker_object, world_flag_pole_object, world_flag_object,
+    world_cube_object, world_memory_marker_object, world_signpost_object, world_flag_pole_object, world_flag_object,
     world_binary_rain_object, world_digit_two_object, world_snow_object;
 
 /* Film time of the step being taken. */

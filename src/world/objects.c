@@ -30,6 +30,7 @@ static const world_object_row film_objects[FILM_OBJECT_COUNT] = {
     [FILM_OBJECT_NARRATOR] = {&world_narrator_object, IN_MOUNTAINS | IN(STORY_VOID) | IN(STORY_LANDING)},
     [FILM_OBJECT_CUBE] = {&world_cube_object, IN(STORY_ARRIVAL)},
     [FILM_OBJECT_MEMORY_MARKER] = {&world_memory_marker_object, IN_MOUNTAINS},
+    [FILM_OBJECT_SIGNPOST] = {&world_signpost_object, IN(STORY_OUTDOOR)},
     [FILM_OBJECT_FLAG_POLE] = {&world_flag_pole_object, IN_MOUNTAINS},
     [FILM_OBJECT_FLAG] = {&world_flag_object, IN_MOUNTAINS},
     [FILM_OBJECT_BINARY_RAIN] = {&world_binary_rain_object, IN(STORY_VOID) | IN(STORY_LANDING)},

@@ -1,10 +1,12 @@
-/* sign_objects.c — the engine's messages standing in the world: the
+/* sign_objects.c — the messages standing in the world: the signpost to
+ * the chalet where the narrator comes down, and the engine's: the
  * missing-model cube where the chalet should be, the square of
  * uninitialised memory, and the digit 2 the fall ends on. */
 #include "world/family.h"
 
 #include <math.h>
 
+#include "scene/figure.h"
 #include "stage/land.h"
 #include "story/story.h"
 
@@ -17,6 +19,50 @@
 #define MEMORY_HALF_M 2.0f
 
 #define DIGIT_TWO_HEIGHT_M 24.0f
+
+/* The signpost stands a few metres from where the narrator comes down,
+ * between them and the camera that watches them sit up, its board turned
+ * to that camera: the one thing in the empty snowfield, and it says where
+ * to go. */
+#define SIGNPOST_X 100.8f
+#define SIGNPOST_Z (-37.1f)
+#define SIGNPOST_YAW_RAD (-1.05f)
+#define SIGNPOST_HEIGHT_M 2.3f
+#define SIGNPOST_BOARD_HALF vec3_make(1.05f, 0.3f, 0.04f)
+#define SIGNPOST_TEXT_HEIGHT_M 0.42f
+
+/* ------------------------------------------------------------ the signpost */
+
+static void build_signpost(geometry *g)
+{
+    /* Weathered wood: a grey-brown post and its board near the top. */
+    const float wood[4] = {0.40f, 0.28f, 0.18f, 1};
+    figure_block(g, vec3_make(0, SIGNPOST_HEIGHT_M * 0.5f - 0.2f, 0), vec3_make(0.06f, SIGNPOST_HEIGHT_M * 0.5f, 0.06f),
+                 wood);
+    figure_block(g, vec3_make(0.4f, SIGNPOST_HEIGHT_M - 0.45f, 0.1f), SIGNPOST_BOARD_HALF, wood);
+}
+
+static void signpost_reset(model *m, void *context)
+{
+    model_place(m, vec3_make(SIGNPOST_X, stage_ground_height(SIGNPOST_X, SIGNPOST_Z), SIGNPOST_Z));
+    m->yaw = SIGNPOST_YAW_RAD;
+}
+
+static void signpost_draw(const model *m, const scene_view *view, const model_frame *frame)
+{
+    /* Only where the narrator comes to: the journey sets off elsewhere. */
+    if (story_beat_at(view->time_seconds) != BEAT_WILDERNESS)
+        return;
+    const render_material wood = {.tint = {1, 1, 1, 1}};
+    world_draw_mesh(m, frame, FILM_OBJECT_SIGNPOST, &wood);
+    /* Painted letters on the board's face, pale enough to read across
+     * the snow. */
+    mat4 letters = mat4_mul(model_matrix(m), mat4_placement(vec3_make(0.4f, SIGNPOST_HEIGHT_M - 0.45f, 0.15f), 0, 0, 1));
+    const float paint[4] = {0.96f, 0.92f, 0.80f, 1};
+    render_text("CHALET ->", &letters, SIGNPOST_TEXT_HEIGHT_M, paint);
+}
+
+static const model_class signpost_class = {MODEL_NAME("signpost") signpost_reset, 0, signpost_draw, 0};
 
 /* ------------------------------------------------------------ the memory marker */
 
@@ -41,6 +87,11 @@ static void memory_marker_reset(model *m, void *context)
 
 static void memory_marker_draw(const model *m, const scene_view *view, const model_frame *frame)
 {
+    /* The square, its bytes and its label come up only as the search
+     * finds the spot: seen from the journey it would be an odd glitch on
+     * the horizon, and the label would give the place away. */
+    if (story_beat_at(view->time_seconds) != BEAT_MEMORY)
+        return;
     const render_material void_black = {.tint = {1, 1, 1, 1}, .unlit = true, .no_shadow = true, .double_sided = true};
     world_draw_mesh(m, frame, FILM_OBJECT_MEMORY_MARKER, &void_black);
     /* Bytes of garbage standing along the four edges, and the label. */
@@ -53,10 +104,6 @@ static void memory_marker_draw(const model *m, const scene_view *view, const mod
         mat4 placement = mat4_placement(vec3_add(m->position, edge), yaw, 0, 1);
         render_text(garbage[side], &placement, 0.3f, green);
     }
-    /* The label comes up as the search finds the spot: big enough to read
-     * across the snow, it would give the place away on the journey. */
-    if (story_beat_at(view->time_seconds) != BEAT_MEMORY)
-        return;
     vec3 above = vec3_add(m->position, vec3_make(0, STAGE_MEMORY_LABEL_ABOVE_M, 0));
     float yaw = world_label_yaw(above, view);
     mat4 label = mat4_placement(above, yaw, 0, 1);
@@ -162,6 +209,11 @@ const world_object_desc world_memory_marker_object = {
     .kind = &memory_marker_class,
     .build = build_memory_marker,
     .bounds = {{-MEMORY_HALF_M - 1, 0, -MEMORY_HALF_M - 1}, {MEMORY_HALF_M + 1, 2.8f, MEMORY_HALF_M + 1}},
+};
+const world_object_desc world_signpost_object = {
+    .kind = &signpost_class,
+    .build = build_signpost,
+    .bounds = {{-1.4f, -0.2f, -1.4f}, {1.4f, SIGNPOST_HEIGHT_M, 1.4f}},
 };
 const world_object_desc world_digit_two_object = {
     .kind = &digit_two_class,

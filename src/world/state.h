@@ -30,6 +30,7 @@ typedef enum film_object_id {
     FILM_OBJECT_NARRATOR,       /* the figure who jumps out of the plane */
     FILM_OBJECT_CUBE,
     FILM_OBJECT_MEMORY_MARKER,  /* the spot marked UNINITIALIZED MEMORY */
+    FILM_OBJECT_SIGNPOST,       /* CHALET ->, where the narrator comes down */
     FILM_OBJECT_FLAG_POLE,
     FILM_OBJECT_FLAG,
     FILM_OBJECT_BINARY_RAIN,
