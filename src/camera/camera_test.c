@@ -29,6 +29,7 @@
 #define WIDE_SHOT_MIN_M 8.0f            /* the wilderness: the narrator small in the snowfield */
 #define TRAIL_STEP_S 0.5556f            /* a step (the footprints, world/flight_objects.c) */
 #define TRAIL_MIN_PRINTS 8              /* of the last ten steps, in the picture */
+#define STORM_HORIZON_MAX_NDC 0.55f     /* a fifth of the picture and more is the storm's air */
 
 static void camera_keys_run_forward_and_start_with_a_cut(void **state)
 {
@@ -200,6 +201,45 @@ static void the_wilderness_is_a_wide_shot_of_the_narrator_alone(void **state)
     }
 }
 
+/* The wilderness says its goal: through the beat's middle the signpost's
+ * board (CHALET ->) is in the picture above the captions, its letters
+ * tall enough to read, beside the narrator and not behind them. */
+static void the_wilderness_shows_the_signpost_to_the_chalet(void **state)
+{
+    vec3 board = vec3_make(STAGE_SIGNPOST_X,
+                           stage_ground_height(STAGE_SIGNPOST_X, STAGE_SIGNPOST_Z) + STAGE_SIGNPOST_BOARD_ABOVE_M,
+                           STAGE_SIGNPOST_Z);
+    for (float t = beat_point(BEAT_WILDERNESS, MIDDLE_FROM); t <= beat_point(BEAT_WILDERNESS, MIDDLE_TO); t += 0.1f) {
+        camera_pose pose = camera_pose_at(t);
+        screen_point at = on_screen(&pose, board);
+        screen_point top = on_screen(&pose, vec3_add(board, vec3_make(0, STAGE_SIGNPOST_TEXT_HEIGHT_M, 0)));
+        screen_point narrator = on_screen(&pose, narrator_middle(t));
+        float letter_rows = (top.y - at.y) * 0.5f * PICTURE_ROWS;
+        if (!seen_above_captions(at) || letter_rows < LABEL_MIN_LETTER_ROWS || fabsf(at.x - narrator.x) < 0.15f)
+            print_error("t %.2f: the board at %.2f %.2f (letters %.1f rows), the narrator at %.2f\n", t, at.x, at.y,
+                        letter_rows, narrator.x);
+        assert_true(seen_above_captions(at));
+        assert_true(letter_rows >= LABEL_MIN_LETTER_ROWS);
+        assert_true(fabsf(at.x - narrator.x) >= 0.15f);
+    }
+}
+
+/* The journey is a trek through a storm: through its middle the camera
+ * looks out level enough that the blizzard-filled distance (the horizon
+ * far ahead at eye height) shows in the picture's upper part, not only the
+ * near snow. */
+static void the_journey_frames_the_storm_filled_distance(void **state)
+{
+    for (float t = beat_point(BEAT_JOURNEY, MIDDLE_FROM); t <= beat_point(BEAT_JOURNEY, MIDDLE_TO); t += 0.25f) {
+        camera_pose pose = camera_pose_at(t);
+        vec3 ahead = vec3_normalize(vec3_make(pose.target.x - pose.eye.x, 0, pose.target.z - pose.eye.z));
+        screen_point horizon = on_screen(&pose, vec3_add(pose.eye, vec3_scale(ahead, 300)));
+        if (horizon.y > STORM_HORIZON_MAX_NDC)
+            print_error("t %.2f: the horizon at %.2f, the storm's air out of the picture\n", t, horizon.y);
+        assert_true(horizon.y <= STORM_HORIZON_MAX_NDC);
+    }
+}
+
 /* The journey: the trail they leave is in the picture with them (where
  * they walked in the last steps, on the snow). */
 static void the_journey_shows_the_trail_behind_the_narrator(void **state)
@@ -279,7 +319,9 @@ int main(void)
         cmocka_unit_test(the_narrator_is_in_frame_from_the_flight_to_the_landing),
         cmocka_unit_test(the_prologue_shows_the_plane_and_the_narrator_bailing_out),
         cmocka_unit_test(the_wilderness_is_a_wide_shot_of_the_narrator_alone),
+        cmocka_unit_test(the_wilderness_shows_the_signpost_to_the_chalet),
         cmocka_unit_test(the_journey_shows_the_trail_behind_the_narrator),
+        cmocka_unit_test(the_journey_frames_the_storm_filled_distance),
         cmocka_unit_test(the_memory_label_reads_clear_of_the_narrator),
     };
     return cmocka_run_group_tests(tests, 0, 0);

@@ -24,6 +24,13 @@
 #define STAGE_MEMORY_Z 34.0f
 #define STAGE_MEMORY_LABEL_ABOVE_M 2.8f
 #define STAGE_MEMORY_LABEL_HEIGHT_M 1.0f
+/* The signpost to the chalet a few metres from where the narrator comes
+ * down: where it stands, how high its board is and how tall its letters,
+ * so the camera can keep it in the wilderness shots. */
+#define STAGE_SIGNPOST_X 100.8f
+#define STAGE_SIGNPOST_Z (-37.1f)
+#define STAGE_SIGNPOST_BOARD_ABOVE_M 1.85f
+#define STAGE_SIGNPOST_TEXT_HEIGHT_M 0.42f
 
 typedef struct stage_land {
     terrain ground;

@@ -20,7 +20,7 @@
 #define NARRATOR_TURN_WINDOW_S 1.2f     /* the heading looks this far back and ahead */
 #define NARRATOR_LOOK_RAD 0.9f          /* looking round: this far either way of the key's yaw, */
 #define NARRATOR_LOOK_RAD_S 0.5f        /* slowly */
-#define NARRATOR_BRAVING_PITCH_RAD 0.33f /* bent into the blizzard's wind */
+#define NARRATOR_BRAVING_PITCH_RAD 0.42f /* bent into the blizzard's wind */
 
 vec3 stage_curve_point(vec3 p0, vec3 m0, vec3 p1, vec3 m1, float u, float span)
 {
@@ -132,7 +132,7 @@ static const figure_pose narrator_poses[] = {
     [STORY_POSE_LYING] = {.arm_spread = 1.3f, .leg_spread = 0.3f},
     [STORY_POSE_SITTING] = {.arm_spread = 0.35f, .arm_lift = -0.55f, .leg_spread = 0.2f, .leg_lift = 1.45f},
     [STORY_POSE_LOOKING] = {.arm_spread = 0.3f, .arm_swing = 1.25f, .arm_lift = 1.25f},
-    [STORY_POSE_BRAVING] = {.arm_spread = 0.25f, .arm_lift = 0.5f},
+    [STORY_POSE_BRAVING] = {.arm_spread = 0.3f, .arm_swing = 1.2f, .arm_lift = 1.1f},
 };
 static const figure_pose narrator_beats[] = {
     [STORY_POSE_JUMPING] = {.arm_spread = 0.12f, .leg_swing = 0.15f},

@@ -20,16 +20,13 @@
 
 #define DIGIT_TWO_HEIGHT_M 24.0f
 
-/* The signpost stands a few metres from where the narrator comes down,
- * between them and the camera that watches them sit up, its board turned
- * to that camera: the one thing in the empty snowfield, and it says where
- * to go. */
-#define SIGNPOST_X 100.8f
-#define SIGNPOST_Z (-37.1f)
+/* The signpost (stage/land.h) stands between the narrator and the camera
+ * that watches them sit up, its board turned to that camera: the one
+ * thing in the empty snowfield, and it says where to go. */
 #define SIGNPOST_YAW_RAD (-1.05f)
 #define SIGNPOST_HEIGHT_M 2.3f
 #define SIGNPOST_BOARD_HALF vec3_make(1.05f, 0.3f, 0.04f)
-#define SIGNPOST_TEXT_HEIGHT_M 0.42f
+#define SIGNPOST_BOARD_AT vec3_make(0.4f, STAGE_SIGNPOST_BOARD_ABOVE_M, 0.1f)
 
 /* ------------------------------------------------------------ the signpost */
 
@@ -39,12 +36,12 @@ static void build_signpost(geometry *g)
     const float wood[4] = {0.40f, 0.28f, 0.18f, 1};
     figure_block(g, vec3_make(0, SIGNPOST_HEIGHT_M * 0.5f - 0.2f, 0), vec3_make(0.06f, SIGNPOST_HEIGHT_M * 0.5f, 0.06f),
                  wood);
-    figure_block(g, vec3_make(0.4f, SIGNPOST_HEIGHT_M - 0.45f, 0.1f), SIGNPOST_BOARD_HALF, wood);
+    figure_block(g, SIGNPOST_BOARD_AT, SIGNPOST_BOARD_HALF, wood);
 }
 
 static void signpost_reset(model *m, void *context)
 {
-    model_place(m, vec3_make(SIGNPOST_X, stage_ground_height(SIGNPOST_X, SIGNPOST_Z), SIGNPOST_Z));
+    model_place(m, vec3_make(STAGE_SIGNPOST_X, stage_ground_height(STAGE_SIGNPOST_X, STAGE_SIGNPOST_Z), STAGE_SIGNPOST_Z));
     m->yaw = SIGNPOST_YAW_RAD;
 }
 
@@ -57,9 +54,10 @@ static void signpost_draw(const model *m, const scene_view *view, const model_fr
     world_draw_mesh(m, frame, FILM_OBJECT_SIGNPOST, &wood);
     /* Painted letters on the board's face, pale enough to read across
      * the snow. */
-    mat4 letters = mat4_mul(model_matrix(m), mat4_placement(vec3_make(0.4f, SIGNPOST_HEIGHT_M - 0.45f, 0.15f), 0, 0, 1));
+    vec3 face = vec3_add(SIGNPOST_BOARD_AT, vec3_make(0, 0, 0.05f));
+    mat4 letters = mat4_mul(model_matrix(m), mat4_placement(face, 0, 0, 1));
     const float paint[4] = {0.96f, 0.92f, 0.80f, 1};
-    render_text("CHALET ->", &letters, SIGNPOST_TEXT_HEIGHT_M, paint);
+    render_text("CHALET ->", &letters, STAGE_SIGNPOST_TEXT_HEIGHT_M, paint);
 }
 
 static const model_class signpost_class = {MODEL_NAME("signpost") signpost_reset, 0, signpost_draw, 0};
