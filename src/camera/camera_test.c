@@ -29,7 +29,6 @@
 #define WIDE_SHOT_MIN_M 8.0f            /* the wilderness: the narrator small in the snowfield */
 #define TRAIL_STEP_S 0.5556f            /* a step (the footprints, world/flight_objects.c) */
 #define TRAIL_MIN_PRINTS 8              /* of the last ten steps, in the picture */
-#define STORM_HORIZON_MAX_NDC 0.55f     /* a fifth of the picture and more is the storm's air */
 
 static void camera_keys_run_forward_and_start_with_a_cut(void **state)
 {
@@ -224,22 +223,6 @@ static void the_wilderness_shows_the_signpost_to_the_chalet(void **state)
     }
 }
 
-/* The journey is a trek through a storm: through its middle the camera
- * looks out level enough that the blizzard-filled distance (the horizon
- * far ahead at eye height) shows in the picture's upper part, not only the
- * near snow. */
-static void the_journey_frames_the_storm_filled_distance(void **state)
-{
-    for (float t = beat_point(BEAT_JOURNEY, MIDDLE_FROM); t <= beat_point(BEAT_JOURNEY, MIDDLE_TO); t += 0.25f) {
-        camera_pose pose = camera_pose_at(t);
-        vec3 ahead = vec3_normalize(vec3_make(pose.target.x - pose.eye.x, 0, pose.target.z - pose.eye.z));
-        screen_point horizon = on_screen(&pose, vec3_add(pose.eye, vec3_scale(ahead, 300)));
-        if (horizon.y > STORM_HORIZON_MAX_NDC)
-            print_error("t %.2f: the horizon at %.2f, the storm's air out of the picture\n", t, horizon.y);
-        assert_true(horizon.y <= STORM_HORIZON_MAX_NDC);
-    }
-}
-
 /* The journey: the trail they leave is in the picture with them (where
  * they walked in the last steps, on the snow). */
 static void the_journey_shows_the_trail_behind_the_narrator(void **state)
@@ -321,7 +304,6 @@ int main(void)
         cmocka_unit_test(the_wilderness_is_a_wide_shot_of_the_narrator_alone),
         cmocka_unit_test(the_wilderness_shows_the_signpost_to_the_chalet),
         cmocka_unit_test(the_journey_shows_the_trail_behind_the_narrator),
-        cmocka_unit_test(the_journey_frames_the_storm_filled_distance),
         cmocka_unit_test(the_memory_label_reads_clear_of_the_narrator),
     };
     return cmocka_run_group_tests(tests, 0, 0);

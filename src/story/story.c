@@ -88,8 +88,8 @@ const story_camera_key story_camera_keys[] = {
     {22.5f, 0, {3.2f, 0.5f, 2.6f}, {0, 0.1f, -1}},
     {22.5f, STORY_CUT, {33, 1.0f, 20}, {37.6f, 0.3f, 14.6f}},
     {24.5f, 0, {33.5f, 1.2f, 20.5f}, {38, 0.5f, 14.2f}},
-    {24.5f, FOLLOW, {5.4f, 1.5f, 2.3f}, {-1, 0.1f, -3}},
-    {30, 0, {5.5f, 1.5f, 2.2f}, {-1, 0.1f, -3}},
+    {24.5f, FOLLOW, {4.5f, 1.9f, 1.8f}, {-1, -0.5f, -3}},
+    {30, 0, {4.6f, 1.9f, 1.7f}, {-1, -0.5f, -3}},
     {30, FOLLOW, {2.5f, 0.9f, 4.5f}, {0, 0, -1}},
     {34, 0, {2.2f, 0.9f, 4.8f}, {0, 0, -1}},
     /* missing-mesh: the placeholder where the chalet should be, the
