@@ -200,6 +200,29 @@ static void the_wilderness_is_a_wide_shot_of_the_narrator_alone(void **state)
     }
 }
 
+/* The wilderness says its goal: through the beat's middle the signpost's
+ * board (CHALET ->) is in the picture above the captions, its letters
+ * tall enough to read, beside the narrator and not behind them. */
+static void the_wilderness_shows_the_signpost_to_the_chalet(void **state)
+{
+    vec3 board = vec3_make(STAGE_SIGNPOST_X,
+                           stage_ground_height(STAGE_SIGNPOST_X, STAGE_SIGNPOST_Z) + STAGE_SIGNPOST_BOARD_ABOVE_M,
+                           STAGE_SIGNPOST_Z);
+    for (float t = beat_point(BEAT_WILDERNESS, MIDDLE_FROM); t <= beat_point(BEAT_WILDERNESS, MIDDLE_TO); t += 0.1f) {
+        camera_pose pose = camera_pose_at(t);
+        screen_point at = on_screen(&pose, board);
+        screen_point top = on_screen(&pose, vec3_add(board, vec3_make(0, STAGE_SIGNPOST_TEXT_HEIGHT_M, 0)));
+        screen_point narrator = on_screen(&pose, narrator_middle(t));
+        float letter_rows = (top.y - at.y) * 0.5f * PICTURE_ROWS;
+        if (!seen_above_captions(at) || letter_rows < LABEL_MIN_LETTER_ROWS || fabsf(at.x - narrator.x) < 0.15f)
+            print_error("t %.2f: the board at %.2f %.2f (letters %.1f rows), the narrator at %.2f\n", t, at.x, at.y,
+                        letter_rows, narrator.x);
+        assert_true(seen_above_captions(at));
+        assert_true(letter_rows >= LABEL_MIN_LETTER_ROWS);
+        assert_true(fabsf(at.x - narrator.x) >= 0.15f);
+    }
+}
+
 /* The journey: the trail they leave is in the picture with them (where
  * they walked in the last steps, on the snow). */
 static void the_journey_shows_the_trail_behind_the_narrator(void **state)
@@ -279,6 +302,7 @@ int main(void)
         cmocka_unit_test(the_narrator_is_in_frame_from_the_flight_to_the_landing),
         cmocka_unit_test(the_prologue_shows_the_plane_and_the_narrator_bailing_out),
         cmocka_unit_test(the_wilderness_is_a_wide_shot_of_the_narrator_alone),
+        cmocka_unit_test(the_wilderness_shows_the_signpost_to_the_chalet),
         cmocka_unit_test(the_journey_shows_the_trail_behind_the_narrator),
         cmocka_unit_test(the_memory_label_reads_clear_of_the_narrator),
     };
