@@ -159,33 +159,23 @@ static long long report(const tally *t)
     return t->differences;
 }
 
-/* One function over the specials and every kind of input; ok says
- * whether its result at x is right. */
-static long long check_doubles(const char *name, int (*ok)(double), double range)
-{
-    tally t = {name, 0, 0};
-    for (int i = 0; i < COUNT(special_doubles); i++)
-        note(&t, ok(special_doubles[i]), special_doubles[i]);
-    for (int kind = 0; kind < KINDS; kind++)
-        for (int i = 0; i < INPUTS_PER_KIND; i++) {
-            double x = double_input(kind, range);
-            note(&t, ok(x), x);
-        }
-    return report(&t);
-}
-
-static long long check_floats(const char *name, int (*ok)(float), float range)
-{
-    tally t = {name, 0, 0};
-    for (int i = 0; i < COUNT(special_floats); i++)
-        note(&t, ok(special_floats[i]), special_floats[i]);
-    for (int kind = 0; kind < KINDS; kind++)
-        for (int i = 0; i < INPUTS_PER_KIND; i++) {
-            float x = float_input(kind, range);
-            note(&t, ok(x), x);
-        }
-    return report(&t);
-}
+/* check_doubles and check_floats: one function over the specials and
+ * every kind of input; ok says whether its result at x is right. */
+#define CHECK_OVER(type)                                                              \
+    static long long check_##type##s(const char *name, int (*ok)(type), type range) \
+    {                                                                                 \
+        tally t = {name, 0, 0};                                                       \
+        for (int i = 0; i < COUNT(special_##type##s); i++)                            \
+            note(&t, ok(special_##type##s[i]), special_##type##s[i]);                 \
+        for (int kind = 0; kind < KINDS; kind++)                                      \
+            for (int i = 0; i < INPUTS_PER_KIND; i++) {                               \
+                type x = type##_input(kind, range);                                   \
+                note(&t, ok(x), x);                                                   \
+            }                                                                         \
+        return report(&t);                                                            \
+    }
+CHECK_OVER(double)
+CHECK_OVER(float)
 
 /* The release's function gives mingwex's result. */
 #define SAME_AS_MINGWEX(fn, type) \
